@@ -1,0 +1,5 @@
+# GLINT_SANITIZE builds everything with ASan + UBSan (CI runs the suite in such a build too).
+if(GLINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()

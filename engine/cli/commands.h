@@ -1,0 +1,20 @@
+// One function per CLI command (one file each). Each returns the process exit code:
+// 0 done, 2 bad usage or bad input, 1 anything else.
+#pragma once
+
+#include <glint/result.h>
+
+#include <string>
+#include <vector>
+
+namespace glint::cli {
+
+int run_render(const std::vector<std::string>& args);
+int run_info(const std::vector<std::string>& args);
+
+// Prints "glint: <message>" and returns the exit code for the error's kind.
+int report(const Error& error);
+// Exit code 1 with a message when validation reported anything (GLINT_VALIDATION=1 runs).
+int check_validation(uint32_t messages, int code);
+
+} // namespace glint::cli

@@ -1,0 +1,39 @@
+// glint: renders scenes with the classic local illumination model on Vulkan (lavapipe by default).
+#include "cli/commands.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+const char* kUsage =
+    "usage: glint <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  render SCENE -o OUT.png   render a scene file to PNG (and/or --float OUT.pfm)\n"
+    "  info                      Vulkan devices, driver, versions and the limits that matter\n"
+    "\n"
+    "`glint <command> --help` describes a command. Exit codes: 0 done, 2 bad usage or input, 1 other failures.\n";
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fputs(kUsage, stderr);
+        return 2;
+    }
+    std::string command = argv[1];
+    std::vector<std::string> rest(argv + 2, argv + argc);
+    if (command == "--help" || command == "-h" || command == "help") {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    if (command == "--version") {
+        std::printf("glint %s\n", GLINT_VERSION);
+        return 0;
+    }
+    if (command == "render") return glint::cli::run_render(rest);
+    if (command == "info") return glint::cli::run_info(rest);
+    std::fprintf(stderr, "glint: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+    return 2;
+}

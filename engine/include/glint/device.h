@@ -1,0 +1,39 @@
+// Device choice: which Vulkan device glint renders on, and why the others were not taken.
+#pragma once
+
+#include <glint/result.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+struct DeviceOptions {
+    // "" picks the default: a CPU device (Mesa lavapipe) when there is one, so images are the same
+    // on every machine; otherwise the first suitable device, discrete GPUs first. A number selects
+    // by index in `glint info`'s list; anything else selects the first device whose name contains
+    // it (case-insensitive).
+    std::string device;
+    // Enables VK_LAYER_KHRONOS_validation and counts its messages (tests fail on any). When false,
+    // the environment variable GLINT_VALIDATION=1 still turns it on.
+    bool validation = false;
+};
+
+struct DeviceInfo {
+    uint32_t index = 0;
+    std::string name;
+    std::string type;            // "cpu", "discrete-gpu", ...
+    std::string api_version;     // "1.3.230"
+    std::string driver_name;     // "llvmpipe"
+    std::string driver_info;     // "Mesa 22.3.6 (LLVM 15.0.6)"
+    uint32_t vendor_id = 0, device_id = 0, driver_version = 0;
+    std::string rejected;        // empty when usable; else why glint cannot use it
+    uint32_t max_image_dimension_2d = 0;
+    uint32_t max_push_constants_size = 0;
+    uint32_t max_storage_buffer_range = 0;
+    uint32_t max_color_samples = 0; // bitmask of VkSampleCountFlags for colour attachments
+    bool chosen = false;
+};
+
+} // namespace glint

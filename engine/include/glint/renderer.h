@@ -1,0 +1,67 @@
+// The Vulkan renderer: Scene in, image out. One Renderer holds one device and is reused across
+// frames and scenes; pipelines are built for the variants a scene uses, on first use, and cached.
+//
+//   auto renderer = glint::Renderer::create({});          // lavapipe unless told otherwise
+//   auto image = renderer.value()->render(scene);          // Result<Image8>
+//
+// prepare() + draw() split the work for callers that time or repeat frames: prepare uploads the
+// scene and builds its pipeline; draw renders and reads back.
+#pragma once
+
+#include <glint/device.h>
+#include <glint/image.h>
+#include <glint/result.h>
+#include <glint/scene.h>
+
+#include <filesystem>
+#include <memory>
+
+namespace glint {
+
+struct RendererOptions {
+    DeviceOptions device;
+    bool pipeline_cache = true;            // persist VkPipelineCache (not on lavapipe: see pipeline.h)
+    std::filesystem::path cache_dir;       // empty: vk::default_cache_dir()
+};
+
+struct FrameStats {
+    double prepare_ms = 0;   // scene upload and pipeline lookup/creation
+    double draw_ms = 0;      // record, submit, wait for the GPU, readback copy into the Image
+    uint32_t triangles = 0;
+    uint32_t lights = 0;     // punctual lights after area expansion
+    bool pipeline_created = false; // this prepare built a new pipeline (else it came from the cache)
+};
+
+class Renderer {
+public:
+    static Result<std::unique_ptr<Renderer>> create(const RendererOptions& options);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Renders to 8-bit RGBA (UNORM, or sRGB-encoded when scene.render.srgb).
+    Result<Image8> render(const Scene& scene);
+    // Renders to float RGBA (linear, clamped to [0,1] like the 8-bit path).
+    Result<ImageF> render_float(const Scene& scene);
+
+    enum class Target { rgba8, rgba32f };
+    Status prepare(const Scene& scene, Target target);
+    // Draws the prepared scene; the image type must match the prepared target.
+    Result<Image8> draw8();
+    Result<ImageF> draw_float();
+
+    const FrameStats& stats() const;
+    const DeviceInfo& device() const;
+    // Validation messages (warnings and errors) seen so far; tests require 0.
+    uint32_t validation_messages() const;
+    // Number of distinct pipelines built so far.
+    size_t pipeline_count() const;
+
+    struct Impl;
+
+private:
+    explicit Renderer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace glint

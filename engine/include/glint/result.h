@@ -1,0 +1,56 @@
+// Result<T>: a value or a user-facing reason why there is none.
+//
+// Setup and input failures (bad scene file, no suitable device, unreadable image) are values, not
+// exceptions, at the public API: the CLI prints Error::message and exits 2 (ErrorKind::input) or 1.
+// A failing Vulkan call that should never fail is a bug and goes through VK_CHECK instead.
+#pragma once
+
+#include <cassert>
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace glint {
+
+enum class ErrorKind {
+    input,    // the user's input is wrong: bad file, field, flag (CLI exit code 2)
+    runtime,  // the environment failed: no device, I/O error (CLI exit code 1)
+};
+
+struct Error {
+    ErrorKind kind = ErrorKind::input;
+    // Complete sentence for a person: names the file, the JSON path or flag, what was expected.
+    std::string message;
+};
+
+inline Error input_error(std::string message) { return {ErrorKind::input, std::move(message)}; }
+inline Error runtime_error(std::string message) { return {ErrorKind::runtime, std::move(message)}; }
+
+template <class T>
+class [[nodiscard]] Result {
+public:
+    Result(T value) : v_(std::move(value)) {}
+    Result(Error error) : v_(std::move(error)) {}
+
+    bool ok() const { return v_.index() == 0; }
+    explicit operator bool() const { return ok(); }
+
+    T& value() & { assert(ok()); return std::get<0>(v_); }
+    const T& value() const& { assert(ok()); return std::get<0>(v_); }
+    T&& value() && { assert(ok()); return std::get<0>(std::move(v_)); }
+    T* operator->() { return &value(); }
+    const T* operator->() const { return &value(); }
+    T& operator*() & { return value(); }
+    const T& operator*() const& { return value(); }
+
+    const Error& error() const { assert(!ok()); return std::get<1>(v_); }
+
+private:
+    std::variant<T, Error> v_;
+};
+
+// Result<void>: success or an Error.
+struct Ok {};
+using Status = Result<Ok>;
+
+} // namespace glint

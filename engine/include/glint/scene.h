@@ -1,0 +1,156 @@
+// Scene: plain data that every renderer (Vulkan, CPU reference, ground truth) and every report
+// consumes. No Vulkan, no JSON, no tinygltf types here.
+//
+// Conventions: right-handed world, +Y up, camera looks down -Z in eye space (glTF's convention).
+// Colours are linear RGB. Angles in the file are degrees; this struct keeps them in degrees too
+// so that error messages and the file agree.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace glint {
+
+using glm::dmat4;
+using glm::dvec3;
+
+enum class Shading : uint8_t { flat, gouraud, phong };
+enum class SpecularModel : uint8_t { phong, blinn };   // (R.V)^n or (N.H)^n
+enum class Viewer : uint8_t { local, infinite };        // true V per point, or V = +Z in eye space
+enum class FlatConvention : uint8_t { centroid, provoking };
+enum class Compat : uint8_t { none, gl };
+
+struct Camera {
+    dvec3 eye{0, 0, 5};
+    dvec3 target{0, 0, 0};
+    dvec3 up{0, 1, 0};
+    double fov_y_deg = 45;
+    double near_plane = 0.1;
+    double far_plane = 100;
+};
+
+struct RenderSettings {
+    int width = 512;
+    int height = 512;
+    dvec3 background{0, 0, 0};
+    Shading shading = Shading::phong;
+    SpecularModel specular = SpecularModel::phong;
+    Viewer viewer = Viewer::local;
+    FlatConvention flat_convention = FlatConvention::centroid;
+    bool two_sided = false;
+    bool gouraud_specular = true;     // false: the lecture's textbook Gouraud (no specular term)
+    bool clamp_vertex_colors = false; // GL: per-vertex colours clamped to [0,1] before interpolation
+    int msaa = 1;                     // 1 or 4
+    bool srgb = false;                // encode sRGB on output (colours are linear otherwise)
+    int area_samples = 0;             // > 0 overrides every area light's sample count
+};
+
+struct Material {
+    std::string name;
+    dvec3 ka{0.2};
+    dvec3 kd{0.8};
+    dvec3 ks{0.0};
+    dvec3 ke{0.0};     // emission, added as is
+    double shininess = 0;
+};
+
+enum class LightType : uint8_t { directional, point, spot, area };
+enum class SpotForm : uint8_t {
+    gl,     // max(dot(-L,S),0)^exponent inside cutoff_deg, 0 outside
+    smooth, // KHR_lights_punctual: smoothstep-like ramp from outer_cone_deg to inner_cone_deg
+};
+enum class AreaShape : uint8_t { rect, disk, line };
+enum class SamplePattern : uint8_t { grid, corners, low_discrepancy };
+
+struct Light {
+    LightType type = LightType::point;
+    dvec3 ambient{0.0};
+    dvec3 diffuse{1.0};
+    dvec3 specular{1.0};
+
+    dvec3 position{0, 0, 0};   // point, spot
+    dvec3 direction{0, -1, 0}; // directional: the way the light travels; spot: cone axis
+    dvec3 attenuation{1, 0, 0}; // a, b, c of 1/(a + bD + cD^2); point, spot, area samples
+    double range = 0;           // > 0: glTF range window clamp(1-(D/range)^4,0,1)^2; 0: none
+
+    SpotForm spot_form = SpotForm::gl;
+    double cutoff_deg = 180; // [0,90] or 180 (no cone)
+    double exponent = 0;     // >= 0
+    double inner_cone_deg = 0;
+    double outer_cone_deg = 45;
+
+    // Area lights: N point samples that share the light's colours equally.
+    AreaShape area_shape = AreaShape::rect;
+    dvec3 center{0, 0, 0};
+    dvec3 u{1, 0, 0}; // rect: full edge vector; disk: radius vector; line: full segment vector
+    dvec3 v{0, 0, 1}; // rect: full edge vector; disk: second radius vector; line: unused
+    int samples_u = 4; // line: the sample count; disk and low-discrepancy: samples_u*samples_v
+    int samples_v = 1;
+    SamplePattern pattern = SamplePattern::grid;
+};
+
+// Polygon mesh. Faces are polygons (convex, fan-triangulated when drawn) and stay polygons so that
+// flat shading can light a quad once at its centroid.
+struct Mesh {
+    std::vector<dvec3> positions;
+    std::vector<dvec3> normals;  // empty, or one per position
+    std::vector<dvec3> colors;   // empty, or one per position (glTF COLOR_0): multiplies ka and kd
+    std::vector<uint32_t> face_offsets{0}; // face f uses face_indices[face_offsets[f] .. face_offsets[f+1])
+    std::vector<uint32_t> face_indices;
+
+    size_t face_count() const { return face_offsets.size() - 1; }
+    size_t face_size(size_t f) const { return face_offsets[f + 1] - face_offsets[f]; }
+    void add_face(std::initializer_list<uint32_t> vertices);
+    void add_face(const uint32_t* vertices, size_t count);
+};
+
+// Primitives. Tessellation parameters live in the shape so a sweep can vary them; the analytic
+// description lets the ground-truth renderer intersect the exact surface.
+struct SphereShape { double radius = 1; int segments = 32; int rings = 16; };
+struct IcosphereShape { double radius = 1; int subdivisions = 2; };
+struct PlaneShape { double size = 2; int subdivisions = 1; };   // in XZ, normal +Y, centred
+struct CubeShape { double size = 1; int subdivisions = 1; };    // 6 quad faces per subdivision
+struct CylinderShape { double radius = 0.5; double height = 1; int segments = 32; bool caps = true; };
+struct TorusShape { double major_radius = 1; double minor_radius = 0.25; int segments = 48; int rings = 24; };
+struct TeapotShape { double size = 1; int tessellation = 8; };  // per Bezier patch edge
+// A zig-zag strip in XY along +X: `folds` ridges; every averaged vertex normal points +Z.
+struct ZigzagShape { double width = 4; double depth = 1; double amplitude = 0.5; int folds = 8; };
+struct DiskShape { double radius = 1; int segments = 32; };     // in XZ, normal +Y
+struct MeshShape { std::shared_ptr<const Mesh> mesh; std::string source; };
+
+using Shape = std::variant<SphereShape, IcosphereShape, PlaneShape, CubeShape, CylinderShape,
+                           TorusShape, TeapotShape, ZigzagShape, DiskShape, MeshShape>;
+
+enum class NormalMode : uint8_t {
+    automatic, // the shape's own normals (analytic for primitives, file normals for meshes);
+               // averaged when a mesh has none
+    average,   // normalized sum of adjacent face normals (the lecture's n = sum/|sum|)
+    face,      // each face its own normal (vertices split)
+};
+
+struct Object {
+    std::string name;
+    Shape shape;
+    dmat4 transform{1.0};
+    uint32_t material = 0;
+    NormalMode normals = NormalMode::automatic;
+    double crease_deg = 0; // with `average`: faces meeting at more than this do not share normals; 0 = off
+};
+
+struct Scene {
+    std::filesystem::path source;   // file it came from (for messages); may be empty
+    Camera camera;
+    RenderSettings render;
+    dvec3 global_ambient{0.2};
+    std::vector<Material> materials; // never empty after loading (a default material is added)
+    std::vector<Object> objects;
+    std::vector<Light> lights;
+};
+
+} // namespace glint

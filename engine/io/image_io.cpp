@@ -1,0 +1,557 @@
+// PNG and PFM files, and the atomic file write every writer goes through.
+//
+// Reading treats the file as untrusted: it is read into memory under a size limit, dimensions are
+// checked against fixed limits before any pixel buffer is allocated, and libpng's errors are
+// caught with setjmp so a corrupt file yields an Error naming the file instead of a crash.
+// Malformed or unsupported content is ErrorKind::input; failures of the OS (open, read, write,
+// rename) are ErrorKind::runtime, except that a file to read that does not exist is the user's
+// input (a bad path).
+
+#include "io/image_io.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <new>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace glint {
+
+namespace {
+
+// Limits for untrusted input. 32768 per side covers any render target we make; 2^28 pixels
+// bounds the float RGBA result at 4 GiB. Files over 1 GiB are refused before reading.
+constexpr uint64_t max_dimension = 32768;
+constexpr uint64_t max_pixels = uint64_t(1) << 28;
+constexpr uint64_t max_file_bytes = uint64_t(1) << 30;
+
+std::string errno_text(int err) { return std::strerror(err); }
+
+// Checks width/height from a header before anything is allocated for them.
+Status check_dimensions(const std::filesystem::path& path, uint64_t width, uint64_t height) {
+    if (width == 0 || height == 0)
+        return input_error(path.string() + ": image has zero width or height (" +
+                           std::to_string(width) + "x" + std::to_string(height) + ")");
+    if (width > max_dimension || height > max_dimension || width * height > max_pixels)
+        return input_error(path.string() + ": image is too large (" + std::to_string(width) + "x" +
+                           std::to_string(height) + "; at most " + std::to_string(max_dimension) +
+                           " per side and " + std::to_string(max_pixels) + " pixels)");
+    return Ok{};
+}
+
+// Reads a whole file, refusing files over max_file_bytes. Reads until EOF instead of trusting
+// the size from fstat, so a file that grows while read still cannot exceed the limit.
+Result<std::vector<uint8_t>> read_file_limited(const std::filesystem::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        const int err = errno;
+        std::string message = "cannot read " + path.string() + ": " + errno_text(err);
+        if (err == ENOENT || err == ENOTDIR)
+            return input_error(std::move(message));
+        return runtime_error(std::move(message));
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && uint64_t(st.st_size) > max_file_bytes) {
+        ::close(fd);
+        return input_error(path.string() + ": file is too large (" + std::to_string(st.st_size) +
+                           " bytes; at most " + std::to_string(max_file_bytes) + ")");
+    }
+    std::vector<uint8_t> bytes;
+    if (S_ISREG(st.st_mode) && st.st_size > 0)
+        bytes.reserve(size_t(st.st_size));
+    uint8_t chunk[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, chunk, sizeof chunk);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            const int err = errno;
+            ::close(fd);
+            std::string message = "cannot read " + path.string() + ": " + errno_text(err);
+            if (err == EISDIR)
+                return input_error(std::move(message));
+            return runtime_error(std::move(message));
+        }
+        if (n == 0)
+            break;
+        if (bytes.size() + size_t(n) > max_file_bytes) {
+            ::close(fd);
+            return input_error(path.string() + ": file is too large (more than " +
+                               std::to_string(max_file_bytes) + " bytes)");
+        }
+        bytes.insert(bytes.end(), chunk, chunk + n);
+    }
+    ::close(fd);
+    return bytes;
+}
+
+// ---- PNG -------------------------------------------------------------------------------------
+//
+// libpng reports errors by calling our error function, which must not return; it longjmps back to
+// the setjmp in the decode/encode function. Everything that must survive the jump lives in the
+// context struct owned by the caller (not in locals of the setjmp frame, whose values are
+// indeterminate after longjmp), and the callbacks hold no objects with destructors at the point
+// where they jump.
+
+struct PngContext {
+    // Owned; destroyed by the caller of decode_png/encode_png on every path (including a
+    // bad_alloc thrown out of them), so no path leaks them.
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    // Reading: the input bytes and the read position.
+    const uint8_t* data = nullptr;
+    size_t size = 0;
+    size_t pos = 0;
+    // Writing: the encoded bytes.
+    std::vector<uint8_t> encoded;
+    bool out_of_memory = false;
+    // Decoding: dimensions and the result, RGBA float top row first.
+    uint32_t width = 0;
+    uint32_t height = 0;
+    int bit_depth = 0;
+    bool too_large = false; // header rejected by check_dimensions; message in `message`
+    std::vector<uint8_t> row;     // one row (or, interlaced, the whole image) as decoded
+    std::vector<png_bytep> rows;  // row pointers into `row`, interlaced only
+    std::vector<float> pixels;
+    char message[512] = {};
+};
+
+[[noreturn]] void png_error_fn(png_structp png, png_const_charp text) {
+    auto* ctx = static_cast<PngContext*>(png_get_error_ptr(png));
+    std::snprintf(ctx->message, sizeof ctx->message, "%s", text ? text : "unknown libpng error");
+    png_longjmp(png, 1);
+}
+
+void png_warning_fn(png_structp, png_const_charp) {
+    // Warnings (e.g. a bad CRC in an ancillary chunk, which libpng then skips) do not affect the
+    // pixels we read; stay quiet rather than print from a library.
+}
+
+void png_read_fn(png_structp png, png_bytep out, png_size_t n) {
+    auto* ctx = static_cast<PngContext*>(png_get_io_ptr(png));
+    if (n > ctx->size - ctx->pos)
+        png_error(png, "unexpected end of file");
+    std::memcpy(out, ctx->data + ctx->pos, n);
+    ctx->pos += n;
+}
+
+void png_write_fn(png_structp png, png_bytep in, png_size_t n) {
+    auto* ctx = static_cast<PngContext*>(png_get_io_ptr(png));
+    try {
+        ctx->encoded.insert(ctx->encoded.end(), in, in + n);
+    } catch (const std::bad_alloc&) {
+        ctx->out_of_memory = true;
+    }
+    // Jump only after the handler has finished, so no exception object is abandoned.
+    if (ctx->out_of_memory)
+        png_error(png, "out of memory");
+}
+
+void png_flush_fn(png_structp) {}
+
+// Appends one decoded RGBA row (8- or 16-bit, 16-bit big-endian as libpng gives it) as floats.
+void append_row(PngContext& ctx, const uint8_t* row) {
+    const size_t n = size_t(ctx.width) * 4;
+    if (ctx.bit_depth == 16) {
+        for (size_t i = 0; i < n; ++i) {
+            const unsigned v = (unsigned(row[2 * i]) << 8) | row[2 * i + 1];
+            ctx.pixels.push_back(float(v) / 65535.0f);
+        }
+    } else {
+        for (size_t i = 0; i < n; ++i)
+            ctx.pixels.push_back(float(row[i]) / 255.0f);
+    }
+}
+
+// Decodes ctx.data into ctx.pixels. Returns false with ctx.message set (or ctx.too_large) on
+// failure. Kept free of locals that change after setjmp.
+bool decode_png(const std::filesystem::path& path, PngContext& ctx) {
+    ctx.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &ctx, png_error_fn, png_warning_fn);
+    if (ctx.png)
+        ctx.info = png_create_info_struct(ctx.png);
+    if (!ctx.png || !ctx.info) {
+        std::snprintf(ctx.message, sizeof ctx.message, "cannot create PNG reader");
+        return false;
+    }
+    png_structp png = ctx.png;
+    png_infop info = ctx.info;
+    if (setjmp(png_jmpbuf(png)))
+        return false;
+    png_set_read_fn(png, &ctx, png_read_fn);
+    png_read_info(png, info);
+
+    ctx.width = png_get_image_width(png, info);
+    ctx.height = png_get_image_height(png, info);
+    if (Status s = check_dimensions(path, ctx.width, ctx.height); !s) {
+        ctx.too_large = true;
+        std::snprintf(ctx.message, sizeof ctx.message, "%s", s.error().message.c_str());
+        return false;
+    }
+
+    // Normalise every layout to RGBA with 8 or 16 bits per channel: palette -> RGB, gray below
+    // 8 bits -> 8 bits, tRNS -> alpha (png_set_expand); gray -> RGB; opaque alpha added where
+    // there is none. No gamma handling: values come back as stored.
+    const int color_type = png_get_color_type(png, info);
+    png_set_expand(png);
+    if (color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA)
+        png_set_gray_to_rgb(png);
+    if (!(color_type & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS))
+        png_set_add_alpha(png, 0xffff, PNG_FILLER_AFTER);
+    const int passes = png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+
+    ctx.bit_depth = png_get_bit_depth(png, info);
+    const size_t rowbytes = png_get_rowbytes(png, info);
+    if (png_get_channels(png, info) != 4 || (ctx.bit_depth != 8 && ctx.bit_depth != 16) ||
+        rowbytes != size_t(ctx.width) * 4 * size_t(ctx.bit_depth / 8))
+        png_error(png, "unexpected pixel layout after conversion to RGBA");
+
+    if (passes == 1) {
+        // Row by row, growing the result as rows arrive, so a truncated or corrupt file fails
+        // before the whole image has been allocated.
+        ctx.row.resize(rowbytes);
+        for (uint32_t y = 0; y < ctx.height; ++y) {
+            png_read_row(png, ctx.row.data(), nullptr);
+            append_row(ctx, ctx.row.data());
+        }
+    } else {
+        // Adam7 fills the whole image over several passes, so it needs the full buffer.
+        ctx.row.resize(rowbytes * ctx.height);
+        ctx.rows.resize(ctx.height);
+        for (uint32_t y = 0; y < ctx.height; ++y)
+            ctx.rows[y] = ctx.row.data() + size_t(y) * rowbytes;
+        png_read_image(png, ctx.rows.data());
+        ctx.pixels.reserve(size_t(ctx.width) * ctx.height * 4);
+        for (uint32_t y = 0; y < ctx.height; ++y)
+            append_row(ctx, ctx.rows[y]);
+    }
+    // Reads the chunks after the image data through IEND: a file cut short after IDAT is
+    // rejected rather than accepted silently.
+    png_read_end(png, nullptr);
+    return true;
+}
+
+Result<ImageF> read_png(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+    PngContext ctx;
+    ctx.data = bytes.data();
+    ctx.size = bytes.size();
+    bool ok = false;
+    try {
+        ok = decode_png(path, ctx);
+    } catch (const std::bad_alloc&) {
+        png_destroy_read_struct(&ctx.png, &ctx.info, nullptr);
+        return runtime_error(path.string() + ": out of memory while decoding PNG");
+    }
+    png_destroy_read_struct(&ctx.png, &ctx.info, nullptr);
+    if (!ok) {
+        if (ctx.too_large)
+            return input_error(ctx.message);
+        return input_error(path.string() + ": invalid PNG file (" + ctx.message + ")");
+    }
+    ImageF image;
+    image.width = int(ctx.width);
+    image.height = int(ctx.height);
+    image.rgba = std::move(ctx.pixels);
+    return image;
+}
+
+// Encodes into ctx.encoded. RGBA8, no interlace, no tIME or text chunks: the same image and level
+// give the same bytes on every run.
+bool encode_png(PngContext& ctx, const Image8& image, int level) {
+    ctx.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ctx, png_error_fn, png_warning_fn);
+    if (ctx.png)
+        ctx.info = png_create_info_struct(ctx.png);
+    if (!ctx.png || !ctx.info) {
+        std::snprintf(ctx.message, sizeof ctx.message, "cannot create PNG writer");
+        return false;
+    }
+    png_structp png = ctx.png;
+    png_infop info = ctx.info;
+    if (setjmp(png_jmpbuf(png)))
+        return false;
+    png_set_write_fn(png, &ctx, png_write_fn, png_flush_fn);
+    png_set_compression_level(png, level);
+    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8,
+                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    const size_t stride = size_t(image.width) * 4;
+    for (int y = 0; y < image.height; ++y) // top row first, as PNG stores it
+        png_write_row(png, image.rgba.data() + size_t(y) * stride);
+    png_write_end(png, nullptr);
+    return true;
+}
+
+// ---- PFM -------------------------------------------------------------------------------------
+
+bool is_space(uint8_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// A strict PFM header parser: "PF" or "Pf", whitespace, width, whitespace, height, whitespace,
+// scale, then exactly one whitespace character before the payload. Anything else is rejected.
+struct PfmHeader {
+    int channels = 0;
+    uint64_t width = 0;
+    uint64_t height = 0;
+    bool little_endian = true;
+    size_t payload_offset = 0;
+};
+
+Result<PfmHeader> parse_pfm_header(const std::filesystem::path& path,
+                                   const std::vector<uint8_t>& bytes) {
+    const std::string name = path.string();
+    auto bad = [&](const std::string& what) { return input_error(name + ": invalid PFM header: " + what); };
+    const size_t n = bytes.size();
+    size_t pos = 0;
+    PfmHeader h;
+    if (n < 2 || bytes[0] != 'P' || (bytes[1] != 'F' && bytes[1] != 'f'))
+        return bad("expected 'PF' or 'Pf'");
+    h.channels = bytes[1] == 'F' ? 3 : 1;
+    pos = 2;
+
+    auto skip_space = [&]() {
+        const size_t start = pos;
+        while (pos < n && is_space(bytes[pos]))
+            ++pos;
+        return pos > start;
+    };
+    // A positive decimal integer of at most 9 digits (no sign), so it cannot overflow.
+    auto read_uint = [&](uint64_t& out) {
+        const size_t start = pos;
+        out = 0;
+        while (pos < n && bytes[pos] >= '0' && bytes[pos] <= '9' && pos - start < 10)
+            out = out * 10 + (bytes[pos++] - '0');
+        return pos > start && pos - start <= 9;
+    };
+
+    if (!skip_space())
+        return bad("expected whitespace after the identifier");
+    if (!read_uint(h.width))
+        return bad("expected a decimal width");
+    if (!skip_space())
+        return bad("expected whitespace after the width");
+    if (!read_uint(h.height))
+        return bad("expected a decimal height");
+    if (!skip_space())
+        return bad("expected whitespace after the height");
+    const size_t scale_start = pos;
+    while (pos < n && !is_space(bytes[pos]) && pos - scale_start < 64)
+        ++pos;
+    if (pos == scale_start || pos >= n || !is_space(bytes[pos]))
+        return bad("expected a scale followed by whitespace");
+    double scale = 0.0;
+    const char* first = reinterpret_cast<const char*>(bytes.data() + scale_start);
+    const char* last = reinterpret_cast<const char*>(bytes.data() + pos);
+    const auto [end, ec] = std::from_chars(first, last, scale);
+    if (ec != std::errc() || end != last || !std::isfinite(scale) || scale == 0.0)
+        return bad("scale must be a finite non-zero number");
+    // The sign of the scale gives the byte order; its magnitude (a unit for the values) is not
+    // applied, as with most readers: values come back as stored.
+    h.little_endian = scale < 0.0;
+    h.payload_offset = pos + 1; // exactly one whitespace character ends the header
+
+    if (Status s = check_dimensions(path, h.width, h.height); !s)
+        return s.error();
+    return h;
+}
+
+float load_float(const uint8_t* p, bool little_endian) {
+    uint32_t bits = little_endian
+                        ? uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24
+                        : uint32_t(p[3]) | uint32_t(p[2]) << 8 | uint32_t(p[1]) << 16 | uint32_t(p[0]) << 24;
+    return std::bit_cast<float>(bits);
+}
+
+void store_float_le(uint8_t* p, float v) {
+    const uint32_t bits = std::bit_cast<uint32_t>(v);
+    p[0] = uint8_t(bits);
+    p[1] = uint8_t(bits >> 8);
+    p[2] = uint8_t(bits >> 16);
+    p[3] = uint8_t(bits >> 24);
+}
+
+Result<ImageF> read_pfm(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+    Result<PfmHeader> header = parse_pfm_header(path, bytes);
+    if (!header)
+        return header.error();
+    const PfmHeader& h = *header;
+    // Dimensions are at most 32768 each, so this cannot overflow.
+    const uint64_t expected = h.width * h.height * uint64_t(h.channels) * 4;
+    const uint64_t actual = bytes.size() - h.payload_offset;
+    if (actual != expected)
+        return input_error(path.string() + ": PFM pixel data is " + std::to_string(actual) +
+                           " bytes, expected " + std::to_string(expected) + " for " +
+                           std::to_string(h.width) + "x" + std::to_string(h.height) +
+                           (h.channels == 3 ? " RGB" : " grayscale"));
+    ImageF image(int(h.width), int(h.height));
+    const uint8_t* src = bytes.data() + h.payload_offset;
+    // PFM stores the bottom row first; ImageF is top row first.
+    for (int y = int(h.height) - 1; y >= 0; --y) {
+        for (int x = 0; x < image.width; ++x) {
+            float* px = image.at(x, y);
+            if (h.channels == 3) {
+                for (int c = 0; c < 3; ++c, src += 4)
+                    px[c] = load_float(src, h.little_endian);
+            } else {
+                px[0] = px[1] = px[2] = load_float(src, h.little_endian);
+                src += 4;
+            }
+            px[3] = 1.0f; // PFM has no alpha
+        }
+    }
+    return image;
+}
+
+Status check_writable_image(const std::filesystem::path& path, int width, int height, size_t size) {
+    if (width <= 0 || height <= 0)
+        return input_error("cannot write " + path.string() + ": image is empty (" +
+                           std::to_string(width) + "x" + std::to_string(height) + ")");
+    if (size != size_t(width) * size_t(height) * 4)
+        return input_error("cannot write " + path.string() + ": pixel buffer holds " +
+                           std::to_string(size) + " values, expected width*height*4");
+    return Ok{};
+}
+
+std::string lowercase(std::string s) {
+    for (char& c : s)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+} // namespace
+
+Status write_png(const std::filesystem::path& path, const Image8& image, int compression_level) {
+    if (Status s = check_writable_image(path, image.width, image.height, image.rgba.size()); !s)
+        return s;
+    if (compression_level < 0 || compression_level > 9)
+        return input_error("cannot write " + path.string() + ": PNG compression level must be in [0, 9], got " +
+                           std::to_string(compression_level));
+    PngContext ctx;
+    bool ok = false;
+    try {
+        ok = encode_png(ctx, image, compression_level);
+    } catch (const std::bad_alloc&) {
+        png_destroy_write_struct(&ctx.png, &ctx.info);
+        return runtime_error("cannot write " + path.string() + ": out of memory");
+    }
+    png_destroy_write_struct(&ctx.png, &ctx.info);
+    if (!ok)
+        return runtime_error("cannot write " + path.string() + ": PNG encoder failed (" + ctx.message + ")");
+    return write_file_atomic(path, ctx.encoded.data(), ctx.encoded.size());
+}
+
+Status write_pfm(const std::filesystem::path& path, const ImageF& image) {
+    if (Status s = check_writable_image(path, image.width, image.height, image.rgba.size()); !s)
+        return s;
+    // Scale -1.0: little-endian, unit scale. The header is fixed text so the bytes are
+    // reproducible.
+    const std::string header =
+        "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
+    std::vector<uint8_t> bytes(header.size() + size_t(image.width) * size_t(image.height) * 12);
+    std::memcpy(bytes.data(), header.data(), header.size());
+    uint8_t* dst = bytes.data() + header.size();
+    for (int y = image.height - 1; y >= 0; --y) { // bottom row first, as PFM requires
+        for (int x = 0; x < image.width; ++x) {
+            const float* px = image.at(x, y);
+            for (int c = 0; c < 3; ++c, dst += 4)
+                store_float_le(dst, px[c]);
+        }
+    }
+    return write_file_atomic(path, bytes.data(), bytes.size());
+}
+
+Status write_image(const std::filesystem::path& path, const ImageF& image, bool srgb) {
+    const std::string ext = lowercase(path.extension().string());
+    if (ext == ".png")
+        return write_png(path, to_image8(image, srgb));
+    if (ext == ".pfm")
+        return write_pfm(path, image); // PFM holds linear floats: `srgb` does not apply
+    return input_error("cannot write " + path.string() + ": unsupported image extension '" +
+                       path.extension().string() + "' (supported: .png, .pfm)");
+}
+
+Result<ImageF> read_image(const std::filesystem::path& path) {
+    Result<std::vector<uint8_t>> bytes = read_file_limited(path);
+    if (!bytes)
+        return bytes.error();
+    const std::vector<uint8_t>& b = *bytes;
+    // The format is decided by the file's signature, not its name.
+    if (b.size() >= 8 && png_sig_cmp(b.data(), 0, 8) == 0) {
+        // png_read_info reads every chunk up to the image data before reporting the size, so
+        // check the IHDR (which must come first) here, before libpng does any work.
+        if (b.size() >= 24 && std::memcmp(b.data() + 12, "IHDR", 4) == 0) {
+            auto be32 = [&](size_t at) {
+                return uint64_t(b[at]) << 24 | uint64_t(b[at + 1]) << 16 |
+                       uint64_t(b[at + 2]) << 8 | uint64_t(b[at + 3]);
+            };
+            if (Status s = check_dimensions(path, be32(16), be32(20)); !s)
+                return s.error();
+        }
+        return read_png(path, b);
+    }
+    if (b.size() >= 2 && b[0] == 'P' && (b[1] == 'F' || b[1] == 'f'))
+        return read_pfm(path, b);
+    return input_error(path.string() + ": unsupported image format (expected a PNG or PFM file)");
+}
+
+Status write_file_atomic(const std::filesystem::path& path, const void* data, size_t size) {
+    const std::string target = path.string();
+    if (!path.has_filename())
+        return input_error("cannot write " + target + ": not a file name");
+    // The temporary sits next to the target so the rename stays within one file system (and so
+    // is atomic); pid + counter keep concurrent writers, threads or processes, apart.
+    static std::atomic<unsigned long> counter{0};
+    std::filesystem::path temp = path;
+    temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
+
+    auto fail = [&](int err) {
+        return runtime_error("cannot write " + target + ": " + errno_text(err));
+    };
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0)
+        return fail(errno);
+    const uint8_t* p = static_cast<const uint8_t*>(data);
+    size_t left = size;
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            const int err = errno;
+            ::close(fd);
+            ::unlink(temp.c_str());
+            return fail(err);
+        }
+        p += n;
+        left -= size_t(n);
+    }
+    // close() can report a deferred write error (e.g. NFS, quota): the data is not known to be
+    // written, so do not rename.
+    if (::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(temp.c_str());
+        return fail(err);
+    }
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(temp.c_str());
+        return fail(err);
+    }
+    return Ok{};
+}
+
+} // namespace glint

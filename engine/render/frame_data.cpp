@@ -1,0 +1,112 @@
+#include "render/frame_data.h"
+
+#include "render/variant_key.h"
+#include "scene/camera.h"
+
+namespace glint {
+
+namespace {
+
+gpu::vec4 v4(dvec3 v, double w = 0.0) { return gpu::vec4(float(v.x), float(v.y), float(v.z), float(w)); }
+
+void put3(float* out, dvec3 v) {
+    out[0] = float(v.x);
+    out[1] = float(v.y);
+    out[2] = float(v.z);
+}
+
+} // namespace
+
+gpu::GlintLight pack_light(const PunctualLight& l) {
+    gpu::GlintLight g{};
+    g.position = v4(l.position);
+    g.direction = v4(l.direction);
+    g.ambient = v4(l.ambient);
+    g.diffuse = v4(l.diffuse);
+    g.specular = v4(l.specular);
+    g.attenuation = v4(l.attenuation, l.range);
+    if (l.spot_form == SpotForm::smooth) {
+        g.spot = gpu::vec4(-2.0f, 0.0f, float(l.smooth_scale), gpu::GLINT_SPOT_SMOOTH);
+        g.spot2 = gpu::vec4(float(l.smooth_offset), 0, 0, 0);
+    } else {
+        g.spot = gpu::vec4(float(l.cos_cutoff), float(l.exponent), 0.0f, gpu::GLINT_SPOT_GL);
+        g.spot2 = gpu::vec4(0.0f);
+    }
+    return g;
+}
+
+gpu::GlintMaterial pack_material(const Material& m) {
+    gpu::GlintMaterial g{};
+    g.ka = v4(m.ka);
+    g.kd = v4(m.kd);
+    g.ks = v4(m.ks);
+    g.ke = v4(m.ke, m.shininess);
+    return g;
+}
+
+gpu::GlintFrame pack_frame(const Scene& scene) {
+    gpu::GlintFrame f{};
+    double aspect = double(scene.render.width) / double(scene.render.height);
+    f.view_proj = gpu::mat4(projection_matrix(scene.camera, aspect) * view_matrix(scene.camera));
+    f.eye = v4(scene.camera.eye, 1.0);
+    f.view_dir = v4(infinite_view_dir(scene.camera));
+    f.global_ambient = v4(scene.global_ambient);
+    return f;
+}
+
+Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
+    FrameData d;
+    d.shading = scene.render.shading;
+    std::vector<PunctualLight> lights = punctual_lights(scene.lights, scene.render.area_samples);
+    d.counts = count_kinds(lights);
+    if (d.counts.directional > kMaxDirectionalLights || d.counts.point > kMaxPointLights ||
+        d.counts.spot > kMaxSpotLights)
+        return input_error(scene.source.string() + ": lights: too many lights (at most " +
+                           std::to_string(kMaxDirectionalLights) + " directional, " + std::to_string(kMaxPointLights) +
+                           " point lights and area samples, " + std::to_string(kMaxSpotLights) + " spot)");
+    for (const PunctualLight& l : lights) d.lights.push_back(pack_light(l));
+    for (const Material& m : scene.materials) d.materials.push_back(pack_material(m));
+    d.frame = pack_frame(scene);
+    d.triangle_count = uint32_t(w.triangle_count());
+
+    if (scene.render.shading == Shading::flat) {
+        bool provoking = scene.render.flat_convention == FlatConvention::provoking;
+        d.flat_vertices.reserve(w.triangles.size());
+        for (size_t t = 0; t < w.triangle_count(); ++t) {
+            uint32_t f = w.triangle_faces[t];
+            // Centroid convention: the polygon's centroid, face normal and mean tint. Provoking:
+            // GL_FLAT on GL_TRIANGLES, i.e. the triangle's last vertex with its own normal.
+            uint32_t pv = w.triangles[3 * t + 2];
+            dvec3 point = provoking ? w.positions[pv] : w.face_centroids[f];
+            dvec3 normal = provoking ? w.normals[pv] : w.face_normals[f];
+            dvec3 tint = w.tints[pv];
+            if (!provoking) {
+                tint = dvec3(0.0);
+                uint32_t n = w.face_offsets[f + 1] - w.face_offsets[f];
+                for (uint32_t i = w.face_offsets[f]; i < w.face_offsets[f + 1]; ++i) tint += w.tints[w.face_indices[i]];
+                tint /= double(n);
+            }
+            for (int k = 0; k < 3; ++k) {
+                gpu::FlatVertex v{};
+                put3(v.position, w.positions[w.triangles[3 * t + k]]);
+                put3(v.normal, normal);
+                put3(v.tint, tint);
+                v.material = w.face_materials[f];
+                put3(v.light_point, point);
+                d.flat_vertices.push_back(v);
+            }
+        }
+    } else {
+        d.vertices.resize(w.positions.size());
+        for (size_t i = 0; i < w.positions.size(); ++i) {
+            put3(d.vertices[i].position, w.positions[i]);
+            put3(d.vertices[i].normal, w.normals[i]);
+            put3(d.vertices[i].tint, w.tints[i]);
+            d.vertices[i].material = w.materials[i];
+        }
+        d.indices = w.triangles;
+    }
+    return d;
+}
+
+} // namespace glint

@@ -1,0 +1,36 @@
+// Frame data: the Scene turned into the arrays the GPU reads (vertex streams, lights, materials,
+// per-frame constants). Pure CPU, no Vulkan, so it can be tested and timed on its own.
+#pragma once
+
+#include "model/punctual.h"
+#include "render/gpu_types.h"
+#include "scene/world.h"
+
+#include <glint/result.h>
+#include <glint/scene.h>
+
+#include <vector>
+
+namespace glint {
+
+struct FrameData {
+    Shading shading = Shading::phong;
+    std::vector<gpu::Vertex> vertices;          // gouraud / phong
+    std::vector<uint32_t> indices;              // gouraud / phong
+    std::vector<gpu::FlatVertex> flat_vertices; // flat: three per triangle
+    std::vector<gpu::GlintLight> lights;        // directional, point, spot (see punctual.h)
+    std::vector<gpu::GlintMaterial> materials;
+    gpu::GlintFrame frame{};
+    PunctualCounts counts;
+    uint32_t triangle_count = 0;
+};
+
+gpu::GlintLight pack_light(const PunctualLight& light);
+gpu::GlintMaterial pack_material(const Material& m);
+gpu::GlintFrame pack_frame(const Scene& scene);
+
+// Builds the arrays for scene.render.shading. Fails (input error) when the scene has more lights
+// of a kind than a variant key can count.
+Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& world);
+
+} // namespace glint

@@ -1,0 +1,40 @@
+// C++ mirrors of the GPU structs in shaders/glint_shared.h, and the vertex layouts. The
+// static_asserts make layout drift a build error instead of a wrong image.
+#pragma once
+
+#include "glint_shared.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace glint::gpu {
+
+static_assert(sizeof(GlintLight) == 8 * 16, "GlintLight is eight vec4s");
+static_assert(offsetof(GlintLight, attenuation) == 5 * 16);
+static_assert(offsetof(GlintLight, spot) == 6 * 16);
+static_assert(sizeof(GlintMaterial) == 4 * 16, "GlintMaterial is four vec4s");
+static_assert(offsetof(GlintMaterial, ke) == 3 * 16);
+static_assert(sizeof(GlintFrame) == 64 + 3 * 16, "GlintFrame: mat4 + three vec4s");
+static_assert(sizeof(GlintFrame) <= 128, "push constants: 128 bytes is the guaranteed minimum");
+
+// Vertex for Gouraud and Phong (indexed): locations 0..3 of the stage files.
+struct Vertex {
+    float position[3];
+    float normal[3];
+    float tint[3];
+    uint32_t material;
+};
+static_assert(sizeof(Vertex) == 40);
+
+// Vertex for flat shading (not indexed: every triangle has its own three): locations 0..4.
+// normal and light_point are the polygon's, identical on all vertices of one polygon.
+struct FlatVertex {
+    float position[3];
+    float normal[3];
+    float tint[3];
+    uint32_t material;
+    float light_point[3];
+};
+static_assert(sizeof(FlatVertex) == 52);
+
+} // namespace glint::gpu

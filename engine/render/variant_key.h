@@ -1,0 +1,68 @@
+// The pipeline variant key: everything that shapes a pipeline, as one 64-bit value.
+//
+//   bits  0-1  shading         0 flat, 1 gouraud, 2 phong        (3 is invalid)
+//   bit   2    blinn           (N.H)^n instead of (R.V)^n
+//   bit   3    infinite viewer
+//   bit   4    two-sided
+//   bit   5    specular        0 only for Gouraud with gouraud_specular = false
+//   bit   6    clamp vertex    Gouraud only (GL clamps per-vertex colours)
+//   bit   7    float target    R32G32B32A32_SFLOAT instead of R8G8B8A8
+//   bit   8    srgb            R8G8B8A8_SRGB target (8-bit only)
+//   bit   9    msaa 4x
+//   bits 16-27 directional light count   (at most 4095)
+//   bits 28-43 point light count, area samples included (at most 65535)
+//   bits 44-55 spot light count          (at most 4095)
+//
+// Filters drop bits a variant ignores, so equal pipelines get equal keys: `specular` and
+// `clamp vertex` exist only for Gouraud; srgb only with the 8-bit target.
+#pragma once
+
+#include "model/punctual.h"
+
+#include <glint/scene.h>
+
+#include <cstdint>
+
+namespace glint {
+
+struct VariantKey {
+    Shading shading = Shading::phong;
+    bool blinn = false;
+    bool infinite_viewer = false;
+    bool two_sided = false;
+    bool specular = true;
+    bool clamp_vertex = false;
+    bool float_target = false;
+    bool srgb = false;
+    bool msaa4 = false;
+    PunctualCounts counts;
+
+    uint64_t bits() const {
+        return uint64_t(shading) | uint64_t(blinn) << 2 | uint64_t(infinite_viewer) << 3 |
+               uint64_t(two_sided) << 4 | uint64_t(specular) << 5 | uint64_t(clamp_vertex) << 6 |
+               uint64_t(float_target) << 7 | uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 |
+               uint64_t(counts.directional & 0xfff) << 16 | uint64_t(counts.point & 0xffff) << 28 |
+               uint64_t(counts.spot & 0xfff) << 44;
+    }
+};
+
+inline constexpr uint32_t kMaxDirectionalLights = 4095;
+inline constexpr uint32_t kMaxPointLights = 65535;
+inline constexpr uint32_t kMaxSpotLights = 4095;
+
+inline VariantKey make_variant_key(const RenderSettings& r, const PunctualCounts& counts, bool float_target) {
+    VariantKey k;
+    k.shading = r.shading;
+    k.blinn = r.specular == SpecularModel::blinn;
+    k.infinite_viewer = r.viewer == Viewer::infinite;
+    k.two_sided = r.two_sided;
+    k.specular = r.shading == Shading::gouraud ? r.gouraud_specular : true;
+    k.clamp_vertex = r.shading == Shading::gouraud && r.clamp_vertex_colors;
+    k.float_target = float_target;
+    k.srgb = !float_target && r.srgb;
+    k.msaa4 = r.msaa == 4;
+    k.counts = counts;
+    return k;
+}
+
+} // namespace glint

@@ -1,0 +1,134 @@
+#include "truth/pipeline_reference.h"
+
+#include "model/lighting.h"
+#include "scene/camera.h"
+#include "truth/parallel.h"
+#include "truth/raycast.h"
+
+#include <algorithm>
+
+namespace glint {
+
+namespace {
+
+dvec3 clamp01(dvec3 c) { return glm::clamp(c, dvec3(0.0), dvec3(1.0)); }
+
+} // namespace
+
+PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh& w, int threads) {
+    const RenderSettings& r = scene.render;
+    std::vector<PunctualLight> lights = punctual_lights(scene.lights, r.area_samples);
+    ShadeContext ctx;
+    ctx.lights = &lights;
+    ctx.global_ambient = scene.global_ambient;
+    ctx.eye = scene.camera.eye;
+    ctx.view_dir = infinite_view_dir(scene.camera);
+    ctx.infinite_viewer = r.viewer == Viewer::infinite;
+    ctx.options.blinn = r.specular == SpecularModel::blinn;
+    ctx.options.specular = r.shading == Shading::gouraud ? r.gouraud_specular : true;
+
+    auto material_at = [&](uint32_t material, dvec3 tint) { return tinted(scene.materials[material], tint); };
+
+    // Gouraud: per-vertex colours, front and back, computed once (as the vertex shader does).
+    std::vector<dvec3> vertex_front, vertex_back;
+    if (r.shading == Shading::gouraud) {
+        vertex_front.resize(w.positions.size());
+        vertex_back.resize(w.positions.size());
+        for (size_t i = 0; i < w.positions.size(); ++i) {
+            Material m = material_at(w.materials[i], w.tints[i]);
+            vertex_front[i] = shade(ctx, m, w.positions[i], w.normals[i]);
+            vertex_back[i] = r.two_sided ? shade(ctx, m, w.positions[i], -w.normals[i]) : vertex_front[i];
+            if (r.clamp_vertex_colors) {
+                vertex_front[i] = clamp01(vertex_front[i]);
+                vertex_back[i] = clamp01(vertex_back[i]);
+            }
+        }
+    }
+    // Flat: one colour per triangle's polygon (per triangle for the provoking convention).
+    std::vector<dvec3> flat_front, flat_back;
+    if (r.shading == Shading::flat) {
+        bool provoking = r.flat_convention == FlatConvention::provoking;
+        flat_front.resize(w.triangle_count());
+        flat_back.resize(w.triangle_count());
+        for (size_t t = 0; t < w.triangle_count(); ++t) {
+            uint32_t f = w.triangle_faces[t];
+            uint32_t pv = w.triangles[3 * t + 2];
+            dvec3 tint = w.tints[pv];
+            if (!provoking) {
+                tint = dvec3(0.0);
+                for (uint32_t i = w.face_offsets[f]; i < w.face_offsets[f + 1]; ++i) tint += w.tints[w.face_indices[i]];
+                tint /= double(w.face_offsets[f + 1] - w.face_offsets[f]);
+            }
+            Material m = material_at(w.face_materials[f], tint);
+            dvec3 p = provoking ? w.positions[pv] : w.face_centroids[f];
+            dvec3 n = provoking ? w.normals[pv] : w.face_normals[f];
+            flat_front[t] = shade(ctx, m, p, n);
+            flat_back[t] = r.two_sided ? shade(ctx, m, p, -n) : flat_front[t];
+        }
+    }
+
+    TriangleBvh bvh(w);
+    PipelineReference out;
+    out.image = ImageF(r.width, r.height);
+    out.triangle.assign(size_t(r.width) * size_t(r.height), UINT32_MAX);
+    parallel_rows(r.height, threads, [&](int y) {
+        for (int x = 0; x < r.width; ++x) {
+            Ray ray = pixel_ray(scene.camera, r.width, r.height, x + 0.5, y + 0.5);
+            Hit h = bvh.intersect(ray, 0.0);
+            dvec3 c = r.background;
+            if (h.hit()) {
+                uint32_t t = h.triangle;
+                uint32_t i0 = w.triangles[3 * t], i1 = w.triangles[3 * t + 1], i2 = w.triangles[3 * t + 2];
+                double b0 = 1.0 - h.b1 - h.b2;
+                dvec3 ng = glm::cross(w.positions[i1] - w.positions[i0], w.positions[i2] - w.positions[i0]);
+                bool back = glm::dot(ng, ray.direction) > 0.0;
+                if (r.shading == Shading::flat) {
+                    c = (r.two_sided && back) ? flat_back[t] : flat_front[t];
+                } else if (r.shading == Shading::gouraud) {
+                    const auto& vc = (r.two_sided && back) ? vertex_back : vertex_front;
+                    c = b0 * vc[i0] + h.b1 * vc[i1] + h.b2 * vc[i2];
+                } else {
+                    dvec3 p = b0 * w.positions[i0] + h.b1 * w.positions[i1] + h.b2 * w.positions[i2];
+                    dvec3 n = b0 * w.normals[i0] + h.b1 * w.normals[i1] + h.b2 * w.normals[i2];
+                    double len = glm::length(n);
+                    dvec3 geometric = glm::normalize(ng);
+                    n = len > 1e-20 ? n / len : (back ? -geometric : geometric);
+                    if (r.two_sided && back) n = -n;
+                    dvec3 tint = b0 * w.tints[i0] + h.b1 * w.tints[i1] + h.b2 * w.tints[i2];
+                    c = shade(ctx, material_at(w.materials[i0], tint), p, n);
+                }
+                out.triangle[size_t(y) * r.width + x] = t;
+            }
+            c = clamp01(c);
+            float* px = out.image.at(x, y);
+            px[0] = float(c.x);
+            px[1] = float(c.y);
+            px[2] = float(c.z);
+            px[3] = 1.0f;
+        }
+    });
+    return out;
+}
+
+std::vector<uint8_t> face_edge_mask(const PipelineReference& ref, const WorldMesh& w) {
+    int width = ref.image.width, height = ref.image.height;
+    std::vector<uint8_t> mask(size_t(width) * height, 0);
+    auto face_at = [&](int x, int y) -> uint32_t {
+        uint32_t t = ref.triangle[size_t(y) * width + x];
+        return t == UINT32_MAX ? UINT32_MAX : w.triangle_faces[t];
+    };
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            uint32_t f = face_at(x, y);
+            bool edge = false;
+            for (int dy = -1; dy <= 1 && !edge; ++dy)
+                for (int dx = -1; dx <= 1 && !edge; ++dx) {
+                    int xx = std::clamp(x + dx, 0, width - 1), yy = std::clamp(y + dy, 0, height - 1);
+                    edge = face_at(xx, yy) != f;
+                }
+            mask[size_t(y) * width + x] = edge || f == UINT32_MAX;
+        }
+    return mask;
+}
+
+} // namespace glint

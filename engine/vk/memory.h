@@ -1,0 +1,61 @@
+// Buffers and images with their memory: small move-only owners, so an early return cannot leak.
+// Everything else about them stays raw Vulkan (the handles are public).
+#pragma once
+
+#include "vk/context.h"
+
+#include <vulkan/vulkan.h>
+
+namespace glint::vk {
+
+// Index of a memory type allowed by `type_bits` that has all of `required` (and, if possible,
+// also `preferred`). Aborts if none: every device has host-visible memory for our uses.
+uint32_t find_memory_type(const Context& ctx, uint32_t type_bits, VkMemoryPropertyFlags required,
+                          VkMemoryPropertyFlags preferred = 0);
+
+struct Buffer {
+    VkDevice device = VK_NULL_HANDLE;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;       // persistently mapped (all glint buffers are host visible)
+    bool coherent = true;
+
+    Buffer() = default;
+    Buffer(Buffer&& o) noexcept { *this = std::move(o); }
+    Buffer& operator=(Buffer&& o) noexcept;
+    Buffer(const Buffer&) = delete;
+    Buffer& operator=(const Buffer&) = delete;
+    ~Buffer() { reset(); }
+    void reset();
+};
+
+// Host-visible, persistently mapped buffer. `readback` prefers HOST_CACHED memory (fast CPU
+// reads); the caller invalidates non-coherent memory before reading (see readback.h).
+Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool readback = false);
+// Creates a buffer holding `size` bytes of `data`.
+Buffer create_buffer_with(const Context& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage);
+
+struct Image {
+    VkDevice device = VK_NULL_HANDLE;
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+
+    Image() = default;
+    Image(Image&& o) noexcept { *this = std::move(o); }
+    Image& operator=(Image&& o) noexcept;
+    Image(const Image&) = delete;
+    Image& operator=(const Image&) = delete;
+    ~Image() { reset(); }
+    void reset();
+};
+
+// Device-local 2D image with one mip level and a view of `aspect`.
+Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect);
+
+} // namespace glint::vk

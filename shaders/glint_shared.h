@@ -1,0 +1,79 @@
+// Layouts and constants shared by GLSL and C++. Both sides include this file; C++ mirrors each
+// struct with static_asserts (engine/render/gpu_types.h) so layout drift fails the build.
+// Every struct is std430 and made of vec4s only, so std430 and C++ agree without padding rules.
+#ifndef GLINT_SHARED_H
+#define GLINT_SHARED_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+namespace glint::gpu {
+using vec4 = glm::vec4;
+using mat4 = glm::mat4;
+using uint = uint32_t;
+#define GLINT_CONST inline constexpr
+#else
+#define GLINT_CONST const
+#endif
+
+// Light kinds as the shader sees them. Area lights arrive as GLINT_LIGHT_POINT samples.
+GLINT_CONST uint GLINT_LIGHT_DIRECTIONAL = 0u;
+GLINT_CONST uint GLINT_LIGHT_POINT = 1u;
+GLINT_CONST uint GLINT_LIGHT_SPOT = 2u;
+
+// Spot falloff forms (GlintLight.spot.w).
+GLINT_CONST float GLINT_SPOT_GL = 0.0;     // max(dot(-L,S),0)^exponent inside the cutoff cone
+GLINT_CONST float GLINT_SPOT_SMOOTH = 1.0; // KHR_lights_punctual ramp between outer and inner cones
+
+// Distance below which a positional light counts as touching the surface: D is clamped to it for
+// attenuation (so 1/(cD^2) stays finite in float), and L falls back to N when the light sits on
+// the point. Scene units.
+GLINT_CONST float GLINT_MIN_LIGHT_DISTANCE = 1e-4;
+
+// One light. Colours carry the light's share already (area samples: colour / N).
+struct GlintLight {
+    vec4 position;    // xyz world position (point, spot); w unused
+    vec4 direction;   // xyz unit direction the light travels (directional, spot axis); w unused
+    vec4 ambient;     // rgb Ia; a unused
+    vec4 diffuse;     // rgb Id
+    vec4 specular;    // rgb Is
+    vec4 attenuation; // a, b, c of 1/(a + bD + cD^2); w = range (0: no range window)
+    vec4 spot;        // x = cos(cutoff) (-1: no cone), y = exponent,
+                      // z = smooth ramp scale, w = form; smooth: factor = clamp(cd*z + offset)^2
+    vec4 spot2;       // x = smooth ramp offset; yzw unused
+};
+
+struct GlintMaterial {
+    vec4 ka;        // rgb; a unused
+    vec4 kd;        // rgb
+    vec4 ks;        // rgb
+    vec4 ke;        // rgb emission; a = shininess n
+};
+
+// Per-frame constants (push constants, 128 bytes at most on every device).
+struct GlintFrame {
+    mat4 view_proj;     // world -> clip
+    vec4 eye;           // xyz world eye position (local viewer)
+    vec4 view_dir;      // xyz unit vector toward the viewer for the infinite viewer (eye +Z in world)
+    vec4 global_ambient;// rgb Ia_global; a unused
+};
+
+// Specialization constant ids (the variant's counts and switches; see render/variant_key.h).
+GLINT_CONST uint GLINT_SC_DIRECTIONAL_COUNT = 0u;
+GLINT_CONST uint GLINT_SC_POINT_COUNT = 1u;   // point lights and area samples
+GLINT_CONST uint GLINT_SC_SPOT_COUNT = 2u;
+GLINT_CONST uint GLINT_SC_BLINN = 3u;         // 1: (N.H)^n, 0: (R.V)^n
+GLINT_CONST uint GLINT_SC_INFINITE_VIEWER = 4u;
+GLINT_CONST uint GLINT_SC_TWO_SIDED = 5u;
+GLINT_CONST uint GLINT_SC_SPECULAR = 6u;      // 0 drops the specular term (textbook Gouraud)
+GLINT_CONST uint GLINT_SC_CLAMP_VERTEX = 7u;  // 1: clamp per-vertex colours (GL) before interpolation
+
+// Descriptor bindings (set 0).
+GLINT_CONST uint GLINT_BINDING_LIGHTS = 0u;
+GLINT_CONST uint GLINT_BINDING_MATERIALS = 1u;
+
+#ifdef __cplusplus
+#undef GLINT_CONST
+} // namespace glint::gpu
+#endif
+
+#endif

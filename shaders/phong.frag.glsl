@@ -1,0 +1,19 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shade_scene.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec3 in_tint;
+layout(location = 3) flat in uint in_material;
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    // Interpolated normals are renormalized; one that cancels out falls back to the triangle's
+    // geometric normal (oriented to the front side).
+    vec3 geometric = normalize(cross(dFdx(in_position), dFdy(in_position)));
+    vec3 n = glint_safe_normalize(in_normal, gl_FrontFacing ? geometric : -geometric);
+    if (TWO_SIDED && !gl_FrontFacing) n = -n;
+    vec3 c = glint_shade(glint_material(in_material, in_tint), in_position, n);
+    out_color = vec4(clamp(c, 0.0, 1.0), 1.0);
+}

@@ -1,0 +1,17 @@
+file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(glint_tests ${GLINT_TEST_SOURCES})
+target_include_directories(glint_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders)
+target_link_libraries(glint_tests PRIVATE glint glint_shaders GTest::gtest GTest::gtest_main
+                      nlohmann_json::nlohmann_json PNG::PNG)
+target_compile_definitions(glint_tests PRIVATE
+  GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  GLINT_CLI_PATH="$<TARGET_FILE:glint_cli>")
+add_dependencies(glint_tests glint_cli)
+glint_warnings(glint_tests)
+
+include(GoogleTest)
+# Every test runs with the Khronos validation layer; test_env.cpp fails a test on any message.
+gtest_discover_tests(glint_tests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation;GLINT_VALIDATION=1;LP_NUM_THREADS=2")

@@ -11,7 +11,6 @@ add_dependencies(glint_tests glint_cli)
 glint_warnings(glint_tests)
 
 include(GoogleTest)
-# Every test runs with the Khronos validation layer; test_env.cpp fails a test on any message.
-gtest_discover_tests(glint_tests
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation;GLINT_VALIDATION=1;LP_NUM_THREADS=2")
+# Every test runs with the Khronos validation layer: validation_env.cpp turns it on in the test
+# process (and so in every CLI process a test starts) and fails a test on any message.
+gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Builds and runs the whole test suite twice: a Release build with warnings as errors, and an
+# ASan+UBSan build. Every test runs with VK_LAYER_KHRONOS_validation (see tests/CMakeLists.txt).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+
+scripts/setup.sh build-ci -DGLINT_WERROR=ON
+ctest --test-dir build-ci --output-on-failure -j "$jobs"
+
+scripts/setup.sh build-asan -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# Leak checking covers glint's own allocations; the driver's one-time allocations that live until
+# exit are listed in tests/lsan.supp.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$jobs"

@@ -1,0 +1,187 @@
+// The CLI's contract: exit codes (0 done, 2 bad usage or input, 1 other), messages that name the
+// file, the field and what was expected, and never a partial output file.
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int code = -1;
+    std::string out; // stdout and stderr together
+};
+
+CliRun run_cli(const std::string& args) {
+    std::string cmd = std::string(GLINT_CLI_PATH) + " " + args + " 2>&1";
+    CliRun r;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    int status = pclose(p);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    return r;
+}
+
+class Cli : public ::testing::Test {
+protected:
+    fs::path dir;
+    void SetUp() override {
+        dir = fs::path(GLINT_BINARY_DIR) / "test-output" /
+              (std::string("cli-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    fs::path write(const std::string& name, const std::string& text) {
+        fs::path p = dir / name;
+        std::ofstream(p) << text;
+        return p;
+    }
+    // Renders `scene_text`, expecting exit 2, a message containing every needle, and no output.
+    void expect_rejected(const std::string& scene_text, std::initializer_list<std::string> needles) {
+        fs::path scene = write("scene.json", scene_text);
+        fs::path out = dir / "out.png";
+        CliRun r = run_cli("render " + scene.string() + " -o " + out.string());
+        EXPECT_EQ(r.code, 2) << r.out;
+        EXPECT_NE(r.out.find(scene.string()), std::string::npos) << "message should name the file: " << r.out;
+        for (const std::string& n : needles) EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
+        EXPECT_FALSE(fs::exists(out)) << "no partial output";
+    }
+};
+
+const char* kMinimal = R"({
+  "image": {"width": 32, "height": 32},
+  "objects": [{"shape": {"type": "sphere"}}],
+  "lights": [LIGHT]
+})";
+
+std::string with_light(const std::string& light) {
+    std::string s = kMinimal;
+    s.replace(s.find("LIGHT"), 5, light);
+    return s;
+}
+
+TEST_F(Cli, RendersShowcaseToPng) {
+    fs::path out = dir / "showcase.png";
+    CliRun r = run_cli("render " + test::source_path("scenes/showcase.json") + " -o " + out.string() + " --size 64x64");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_TRUE(fs::exists(out));
+    EXPECT_GT(fs::file_size(out), 100u);
+}
+
+TEST_F(Cli, WritesFloatImage) {
+    fs::path out = dir / "a.pfm";
+    CliRun r = run_cli("render " + write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})")).string() +
+                    " --float " + out.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(fs::file_size(out), std::string("PF\n32 32\n-1.0\n").size() + 32 * 32 * 12);
+}
+
+TEST_F(Cli, HelpOnEveryCommandExitsZero) {
+    for (const char* c : {"--help", "render --help", "info --help"}) {
+        CliRun r = run_cli(c);
+        EXPECT_EQ(r.code, 0) << c;
+        EXPECT_NE(r.out.find("usage"), std::string::npos) << c;
+    }
+}
+
+TEST_F(Cli, InfoListsTheChosenDevice) {
+    CliRun r = run_cli("info");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("(chosen)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("llvmpipe"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, UnknownOptionIsUsageError) {
+    CliRun r = run_cli("render x.json -o y.png --shadding flat");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.out.find("--shadding"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, UnknownCommandIsUsageError) { EXPECT_EQ(run_cli("rendr").code, 2); }
+
+TEST_F(Cli, BadFlagValuesNameTheFlag) {
+    fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
+    struct Case { const char* flags; const char* needle; };
+    for (Case c : {Case{"--shading toon", "--shading"}, Case{"--msaa 2", "--msaa"}, Case{"--size 10", "--size"},
+                   Case{"--size 0x10", "--size width"}, Case{"--area-samples 0", "--area-samples"},
+                   Case{"--compat vulkan", "--compat"}, Case{"--specular cook", "--specular"},
+                   Case{"--device no-such-gpu", "no-such-gpu"}}) {
+        fs::path out = dir / "out.png";
+        CliRun r = run_cli("render " + scene.string() + " -o " + out.string() + " " + c.flags);
+        EXPECT_EQ(r.code, 2) << c.flags << ": " << r.out;
+        EXPECT_NE(r.out.find(c.needle), std::string::npos) << c.flags << ": " << r.out;
+        EXPECT_FALSE(fs::exists(out)) << c.flags;
+    }
+}
+
+TEST_F(Cli, MissingSceneFileIsInputError) {
+    CliRun r = run_cli("render " + (dir / "nope.json").string() + " -o " + (dir / "o.png").string());
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("nope.json"), std::string::npos);
+}
+
+TEST_F(Cli, UnwritableOutputFailsWithoutPartialFile) {
+    fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
+    CliRun r = run_cli("render " + scene.string() + " -o " + (dir / "no-such-dir" / "o.png").string());
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.out.find("o.png"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "no-such-dir"));
+}
+
+TEST_F(Cli, RejectsSpotCutoffOutOfRange) {
+    expect_rejected(with_light(R"({"type": "spot", "position": [0,3,0], "direction": [0,-1,0], "cutoff_deg": 95})"),
+                    {"lights[0].cutoff_deg", "[0, 90] or 180", "95"});
+}
+
+TEST_F(Cli, RejectsNegativeAttenuation) {
+    expect_rejected(with_light(R"({"type": "point", "position": [0,3,0], "attenuation": [1, -0.5, 0]})"),
+                    {"lights[0].attenuation"});
+}
+
+TEST_F(Cli, RejectsZeroAttenuation) {
+    expect_rejected(with_light(R"({"type": "point", "position": [0,3,0], "attenuation": [0, 0, 0]})"),
+                    {"lights[0].attenuation"});
+}
+
+TEST_F(Cli, RejectsUnknownLightType) {
+    expect_rejected(with_light(R"({"type": "laser", "position": [0,3,0]})"), {"lights[0].type", "laser", "spot"});
+}
+
+TEST_F(Cli, RejectsMissingRequiredField) {
+    expect_rejected(with_light(R"({"type": "point"})"), {"lights[0].position"});
+}
+
+TEST_F(Cli, RejectsWrongType) {
+    expect_rejected(with_light(R"({"type": "point", "position": "up"})"), {"lights[0].position", "array of 3 numbers"});
+}
+
+TEST_F(Cli, RejectsNegativeSpotExponent) {
+    expect_rejected(with_light(R"({"type": "spot", "position": [0,3,0], "direction": [0,-1,0], "cutoff_deg": 30, "exponent": -1})"),
+                    {"lights[0].exponent"});
+}
+
+TEST_F(Cli, RejectsBadJsonWithLineNumber) {
+    expect_rejected("{\n  \"objects\": [\n  }\n", {"scene.json:3:3", "invalid JSON"});
+}
+
+TEST_F(Cli, RejectsBadImageSize) {
+    expect_rejected(R"({"image": {"width": 0, "height": 32}, "objects": [{"shape": {"type": "sphere"}}]})", {"image.width"});
+}
+
+TEST_F(Cli, RejectsUnknownShape) {
+    expect_rejected(R"({"objects": [{"shape": {"type": "blob"}}]})", {"objects[0].shape.type", "blob"});
+}
+
+} // namespace
+} // namespace glint

@@ -11,7 +11,7 @@ endif()
 option(GLINT_WERROR "Treat compiler warnings as errors" OFF)
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_BUILD_TESTS "Build the test suite" ON)
-option(GLINT_BUILD_BENCH "Build the benchmarks" OFF)
+option(GLINT_BUILD_BENCH "Build the benchmarks" ON)
 option(GLINT_SHADER_DEBUG_INFO "Compile shaders with debug info (-g)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -580,9 +580,9 @@ TEST(AreaLight, LineSamplesSplitTheSegmentEqually) {
     EXPECT_EQ(area_light_samples(l, 5).size(), 5u);
 }
 
-// Shirley-Chiu maps a square point with |a| = |b| to radius |b| at 45 degrees from the axes,
-// i.e. (a, b)/sqrt(2) * sqrt(2)/... : the 2x2 cell centres (+-1/2, +-1/2) land on
-// (+-sqrt(2)/4, +-sqrt(2)/4), and the square's corners on the rim at (+-1, +-1)/sqrt(2).
+// Shirley-Chiu maps a square point with |a| = |b| to radius |a| on the diagonal through it, i.e.
+// to (a, b)/sqrt(2): the 2x2 cell centres (+-1/2, +-1/2) land on (+-sqrt(2)/4, +-sqrt(2)/4), and
+// the square's corners on the rim at (+-1, +-1)/sqrt(2).
 TEST(AreaLight, DiskGridUsesTheConcentricMap) {
     Light l;
     l.area_shape = AreaShape::disk;

@@ -119,7 +119,8 @@ struct CubeShape { double size = 1; int subdivisions = 1; };    // 6 quad faces 
 struct CylinderShape { double radius = 0.5; double height = 1; int segments = 32; bool caps = true; };
 struct TorusShape { double major_radius = 1; double minor_radius = 0.25; int segments = 48; int rings = 24; };
 struct TeapotShape { double size = 1; int tessellation = 8; };  // per Bezier patch edge
-// A zig-zag strip in XY along +X: `folds` ridges; every averaged vertex normal points +Z.
+// A zig-zag strip in XY along +X: `folds` ridges; every averaged normal at a fold points +Z
+// (the end vertices keep their one face's normal; see primitives.h).
 struct ZigzagShape { double width = 4; double depth = 1; double amplitude = 0.5; int folds = 8; };
 struct DiskShape { double radius = 1; int segments = 32; };     // in XZ, normal +Y
 struct MeshShape { std::shared_ptr<const Mesh> mesh; std::string source; };

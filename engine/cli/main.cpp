@@ -11,6 +11,8 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  render SCENE -o OUT.png   render a scene file to PNG (and/or --float OUT.pfm)\n"
+    "  truth SCENE -o OUT.png    the ground truth: exact surfaces, area lights integrated (CPU)\n"
+    "  gallery [GALLERY.json]    the lecture's figures as one labelled contact sheet\n"
     "  info                      Vulkan devices, driver, versions and the limits that matter\n"
     "\n"
     "`glint <command> --help` describes a command. Exit codes: 0 done, 2 bad usage or input, 1 other failures.\n";
@@ -34,6 +36,8 @@ int main(int argc, char** argv) {
     }
     if (command == "render") return glint::cli::run_render(rest);
     if (command == "info") return glint::cli::run_info(rest);
+    if (command == "truth") return glint::cli::run_truth(rest);
+    if (command == "gallery") return glint::cli::run_gallery(rest);
     std::fprintf(stderr, "glint: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
 }

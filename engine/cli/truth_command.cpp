@@ -1,0 +1,88 @@
+#include "cli/args.h"
+#include "cli/commands.h"
+
+#include "io/image_io.h"
+#include "io/scene_json.h"
+#include "truth/ground_truth.h"
+
+#include <cstdio>
+
+namespace glint::cli {
+
+namespace {
+
+const std::vector<OptionSpec> kSpecs = {
+    {"--output", "-o", "OUT.png", "PNG to write (8-bit, linear unless --srgb)"},
+    {"--float", "", "OUT.pfm", "also write the float image (PFM, linear)"},
+    {"--size", "", "WxH", "image size (default: the scene's)"},
+    {"--srgb", "", "", "encode the PNG as sRGB"},
+    {"--compat", "", "MODE", "gl: load the scene with OpenGL's defaults (as glint render --compat gl)"},
+    {"--tolerance", "", "E", "convergence of area-light integrals per channel (default 1e-6)"},
+    {"--threads", "", "N", "worker threads (default: all cores)"},
+    {"--quiet", "-q", "", "print nothing on success"},
+};
+
+} // namespace
+
+int run_truth(const std::vector<std::string>& argv) {
+    auto parsed = parse_args(argv, kSpecs, "glint truth");
+    if (!parsed) return report(parsed.error());
+    const Args& args = *parsed;
+    if (args.help) {
+        std::fputs(format_help("glint truth SCENE -o OUT.png [--float OUT.pfm] [options]",
+                               "Renders the ground truth on the CPU in double precision: camera rays at the pixel "
+                               "centres against the exact surfaces (analytic sphere, plane, disk, cylinder, torus, "
+                               "box; triangles with interpolated normals otherwise), the same lighting model as "
+                               "the shaders, and area lights integrated over their area until converged.",
+                               kSpecs).c_str(), stdout);
+        return 0;
+    }
+    if (args.positional.size() != 1)
+        return report(input_error("glint truth: expected exactly one scene file (see glint truth --help)"));
+    auto png = args.get("--output");
+    auto pfm = args.get("--float");
+    if (!png && !pfm) return report(input_error("glint truth: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
+    LoadOptions load;
+    if (auto v = args.get("--compat")) {
+        if (*v != "gl" && *v != "none") return report(input_error("--compat: expected gl | none, got '" + *v + "'"));
+        load.compat = *v == "gl" ? Compat::gl : Compat::none;
+    }
+    auto scene = load_scene(args.positional[0], load);
+    if (!scene) return report(scene.error());
+    if (auto v = args.get("--size")) {
+        auto x = v->find('x');
+        if (x == std::string::npos) return report(input_error("--size: expected WxH such as 512x512, got '" + *v + "'"));
+        auto w = parse_int(v->substr(0, x), "--size width", 1, 16384);
+        if (!w) return report(w.error());
+        auto h = parse_int(v->substr(x + 1), "--size height", 1, 16384);
+        if (!h) return report(h.error());
+        scene->render.width = int(*w);
+        scene->render.height = int(*h);
+    }
+    TruthOptions options;
+    if (auto v = args.get("--tolerance")) {
+        auto e = parse_double(*v, "--tolerance", 1e-12, 1.0);
+        if (!e) return report(e.error());
+        options.tolerance = *e;
+    }
+    if (auto v = args.get("--threads")) {
+        auto n = parse_int(*v, "--threads", 1, 1024);
+        if (!n) return report(n.error());
+        options.threads = int(*n);
+    }
+    GroundTruth truth = render_ground_truth(*scene, options);
+    if (png) {
+        if (Status s = write_png(*png, to_image8(truth.image, args.has("--srgb") || scene->render.srgb)); !s)
+            return report(s.error());
+    }
+    if (pfm) {
+        if (Status s = write_pfm(*pfm, truth.image); !s) return report(s.error());
+    }
+    if (!args.has("--quiet"))
+        std::printf("%s: truth %dx%d in %.0f ms, %zu area-light integrals (highest order %d, %zu not converged to %g)\n",
+                    args.positional[0].c_str(), scene->render.width, scene->render.height, truth.stats.ms,
+                    truth.stats.integrals, truth.stats.highest_order, truth.stats.unconverged, options.tolerance);
+    return 0;
+}
+
+} // namespace glint::cli

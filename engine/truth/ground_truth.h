@@ -1,0 +1,47 @@
+// The ground truth: what the local illumination model gives on the exact surfaces, with area
+// lights integrated over their area instead of sampled. Double precision, no Vulkan. Same camera,
+// pixel centres and output conventions as the GPU path, so images compare pixel for pixel.
+//
+// Area lights: the N-sample approximation (each sample with 1/N of the light's colours) tends,
+// for every pattern, to the mean of the point-light contribution over the light's area. The truth
+// computes that mean with tensor Gauss-Legendre rules of doubling order (8, 16, 32, ...) until two
+// successive orders differ by less than `tolerance` in every channel, so the result does not
+// depend on any sample pattern under test.
+#pragma once
+
+#include <glint/image.h>
+#include <glint/scene.h>
+
+#include <vector>
+
+namespace glint {
+
+struct TruthOptions {
+    double tolerance = 1e-6;   // convergence of each area-light integral, per channel
+    int max_order_1d = 1024;   // line lights
+    int max_order_2d = 256;    // rect and disk lights (per axis)
+    int threads = 0;           // 0: all cores
+    int teapot_tessellation = 64;
+};
+
+struct TruthStats {
+    double ms = 0;
+    size_t covered_pixels = 0;
+    size_t unconverged = 0;    // area-light integrals that hit the maximum order
+    size_t integrals = 0;
+    int highest_order = 0;
+};
+
+struct GroundTruth {
+    ImageF image;                 // clamped to [0,1], alpha 1
+    std::vector<uint32_t> object; // per pixel: object index, UINT32_MAX for background
+    TruthStats stats;
+};
+
+GroundTruth render_ground_truth(const Scene& scene, const TruthOptions& options = {});
+
+// 1 where a pixel's 3x3 neighbourhood holds more than one object or the background: coverage
+// differs there between a rasteriser and a ray caster, not shading (metrics can exclude them).
+std::vector<uint8_t> silhouette_mask(const std::vector<uint32_t>& object, int width, int height);
+
+} // namespace glint

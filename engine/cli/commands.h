@@ -13,6 +13,7 @@ int run_render(const std::vector<std::string>& args);
 int run_info(const std::vector<std::string>& args);
 int run_truth(const std::vector<std::string>& args);
 int run_gallery(const std::vector<std::string>& args);
+int run_sweep(const std::vector<std::string>& args);
 
 // Prints "glint: <message>" and returns the exit code for the error's kind.
 int report(const Error& error);

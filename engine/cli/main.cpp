@@ -12,6 +12,7 @@ const char* kUsage =
     "commands:\n"
     "  render SCENE -o OUT.png   render a scene file to PNG (and/or --float OUT.pfm)\n"
     "  truth SCENE -o OUT.png    the ground truth: exact surfaces, area lights integrated (CPU)\n"
+    "  sweep SCENE --out DIR     speed vs accuracy over shading x tessellation x area samples\n"
     "  gallery [GALLERY.json]    the lecture's figures as one labelled contact sheet\n"
     "  info                      Vulkan devices, driver, versions and the limits that matter\n"
     "\n"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (command == "info") return glint::cli::run_info(rest);
     if (command == "truth") return glint::cli::run_truth(rest);
     if (command == "gallery") return glint::cli::run_gallery(rest);
+    if (command == "sweep") return glint::cli::run_sweep(rest);
     std::fprintf(stderr, "glint: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
 }

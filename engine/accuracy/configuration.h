@@ -1,0 +1,40 @@
+// A rendering configuration: the knobs that trade accuracy for speed (shading mode, tessellation
+// of procedural shapes, area-light sample count), applied to a scene, and a deterministic model of
+// what it costs.
+#pragma once
+
+#include <glint/scene.h>
+
+#include <string>
+
+namespace glint {
+
+struct Configuration {
+    Shading shading = Shading::phong;
+    int tessellation = 0;  // level L (see retessellate); 0 keeps the scene's own tessellation
+    int area_samples = 0;  // per area light; 0 keeps the scene's own counts
+};
+
+// The tessellation that level L gives each procedural shape (model files are left as they are):
+//   sphere segments 2L, rings L; torus segments 2L, rings L; cylinder and disk segments 2L;
+//   icosphere subdivisions round(log2(L/2)) clamped to [0, 7]; plane subdivisions max(1, L/2);
+//   cube subdivisions max(1, L/8); teapot max(1, L/4) per patch edge; zigzag unchanged (its
+//   folds are the geometry, not an approximation).
+Shape retessellate(const Shape& shape, int level);
+
+// The scene with the configuration applied.
+Scene apply_configuration(const Scene& scene, const Configuration& config);
+
+// Short label for charts: "P32 s8" = Phong, level 32, 8 area samples ("-" for the scene's own).
+std::string configuration_label(const Configuration& config);
+const char* shading_name(Shading shading);
+
+// Work model (deterministic, in units of one lighting evaluation of one light): the model
+// evaluations a variant makes (flat: 3 vertices per triangle, Gouraud: once per vertex, Phong:
+// once per covered pixel; each times the punctual light count) plus rasterisation (0.1 per
+// covered pixel, 1 per triangle). It ranks configurations by cost for --quality auto and for tests;
+// measured times are reported beside it. `covered_pixels` comes from a probe (the ground truth's
+// coverage).
+double work_estimate(const Scene& configured, double covered_pixels);
+
+} // namespace glint

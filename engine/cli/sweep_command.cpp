@@ -1,0 +1,157 @@
+#include "cli/args.h"
+#include "cli/commands.h"
+
+#include "accuracy/sweep.h"
+#include "io/image_io.h"
+#include "io/scene_json.h"
+#include "report/chart.h"
+
+#include <glint/renderer.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <unistd.h>
+
+namespace glint::cli {
+
+namespace {
+
+const std::vector<OptionSpec> kSpecs = {
+    {"--out", "-o", "DIR", "folder for sweep.csv, sweep.svg and sweep.png (created)"},
+    {"--shadings", "", "LIST", "comma-separated, default flat,gouraud,phong"},
+    {"--levels", "", "LIST", "tessellation levels, default 4,8,16,32,64 (sphere: 2L x L)"},
+    {"--samples", "", "LIST", "area-light samples, default 1,2,4,8,16,32"},
+    {"--frames", "", "K", "timed warm frames per configuration (median), default 5"},
+    {"--size", "", "WxH", "image size (default: the scene's)"},
+    {"--title", "", "TEXT", "chart title (default: the scene file)"},
+    {"--device", "", "NAME|INDEX", "Vulkan device (default: lavapipe)"},
+    {"--quiet", "-q", "", "no progress bar or summary"},
+};
+
+Result<std::vector<int>> int_list(const std::string& flag, const std::string& text, long lo, long hi) {
+    std::vector<int> out;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        auto v = parse_int(item, flag, lo, hi);
+        if (!v) return v.error();
+        out.push_back(int(*v));
+    }
+    if (out.empty()) return input_error(flag + ": expected a comma-separated list");
+    return out;
+}
+
+void progress_bar(size_t done, size_t total) {
+    static const bool tty = isatty(2);
+    int width = 40, filled = int(width * done / std::max<size_t>(total, 1));
+    if (tty) {
+        std::fprintf(stderr, "\r  [%s%s] %zu/%zu", std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                     done, total);
+        if (done == total) std::fputc('\n', stderr);
+    } else if (done == total || done % 10 == 0) {
+        std::fprintf(stderr, "  %zu/%zu configurations\n", done, total);
+    }
+}
+
+} // namespace
+
+int run_sweep(const std::vector<std::string>& argv) {
+    auto parsed = parse_args(argv, kSpecs, "glint sweep");
+    if (!parsed) return report(parsed.error());
+    const Args& args = *parsed;
+    if (args.help) {
+        std::fputs(format_help("glint sweep SCENE --out DIR [options]",
+                               "Renders SCENE in every shading mode x tessellation level x area-light sample count, "
+                               "times each configuration (median of warm frames; render + readback of RGBA8), "
+                               "measures its error against the ground truth (mean abs in 1/255 units, RGB, "
+                               "silhouette pixels excluded), and writes sweep.csv and an error-vs-time chart with "
+                               "the Pareto front (sweep.svg, sweep.png).",
+                               kSpecs).c_str(), stdout);
+        return 0;
+    }
+    if (args.positional.size() != 1) return report(input_error("glint sweep: expected exactly one scene file"));
+    auto out = args.get("--out");
+    if (!out) return report(input_error("glint sweep: --out DIR is required"));
+    SweepOptions options;
+    if (auto v = args.get("--shadings")) {
+        options.shadings.clear();
+        std::stringstream ss(*v);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            if (item == "flat") options.shadings.push_back(Shading::flat);
+            else if (item == "gouraud") options.shadings.push_back(Shading::gouraud);
+            else if (item == "phong") options.shadings.push_back(Shading::phong);
+            else return report(input_error("--shadings: expected flat, gouraud or phong, got '" + item + "'"));
+        }
+    }
+    if (auto v = args.get("--levels")) {
+        auto l = int_list("--levels", *v, 1, 512);
+        if (!l) return report(l.error());
+        options.levels = *l;
+    }
+    if (auto v = args.get("--samples")) {
+        auto l = int_list("--samples", *v, 1, 4096);
+        if (!l) return report(l.error());
+        options.samples = *l;
+    }
+    if (auto v = args.get("--frames")) {
+        auto n = parse_int(*v, "--frames", 1, 1000);
+        if (!n) return report(n.error());
+        options.frames = int(*n);
+    }
+    auto scene = load_scene(args.positional[0]);
+    if (!scene) return report(scene.error());
+    if (auto v = args.get("--size")) {
+        auto x = v->find('x');
+        auto w = parse_int(v->substr(0, x), "--size width", 1, 16384);
+        auto h = x == std::string::npos ? w : parse_int(v->substr(x + 1), "--size height", 1, 16384);
+        if (!w || !h || x == std::string::npos)
+            return report(input_error("--size: expected WxH such as 512x512, got '" + *v + "'"));
+        scene->render.width = int(*w);
+        scene->render.height = int(*h);
+    }
+    RendererOptions ro;
+    ro.device.device = args.get("--device").value_or("");
+    auto renderer = Renderer::create(ro);
+    if (!renderer) return report(renderer.error());
+    bool quiet = args.has("--quiet");
+    auto result = glint::run_sweep(**renderer, *scene, options, quiet ? std::function<void(size_t, size_t)>{} : progress_bar);
+    if (!result) return check_validation((*renderer)->validation_messages(), report(result.error()));
+
+    std::ostringstream csv;
+    csv << "shading,level,area_samples,median_ms,mean_error_255,max_error_255,psnr_db,ssim,work,pareto\n";
+    for (const SweepPoint& p : result->points)
+        csv << shading_name(p.config.shading) << "," << p.config.tessellation << "," << p.config.area_samples << ","
+            << p.median_ms << "," << p.mean_error << "," << p.max_error << "," << p.psnr << "," << p.ssim << ","
+            << p.work << "," << (p.pareto ? 1 : 0) << "\n";
+    Chart chart;
+    chart.title = args.get("--title").value_or(std::filesystem::path(args.positional[0]).filename().string()) +
+                  ": error vs frame time (" + std::to_string(scene->render.width) + "x" +
+                  std::to_string(scene->render.height) + ", lavapipe)";
+    chart.x_label = "median warm frame time, ms (render + readback)";
+    chart.y_label = "mean abs error vs ground truth (1/255)";
+    chart.series = {"flat", "gouraud", "phong"};
+    for (const SweepPoint& p : result->points)
+        chart.points.push_back({p.median_ms, std::max(p.mean_error, 1e-3), int(p.config.shading),
+                                configuration_label(p.config), p.pareto});
+    std::filesystem::path dir(*out);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return report(runtime_error("cannot create " + dir.string() + ": " + ec.message()));
+    std::string csv_text = csv.str(), svg = chart_svg(chart);
+    if (Status s = write_file_atomic(dir / "sweep.csv", csv_text.data(), csv_text.size()); !s) return report(s.error());
+    if (Status s = write_file_atomic(dir / "sweep.svg", svg.data(), svg.size()); !s) return report(s.error());
+    if (Status s = write_png(dir / "sweep.png", chart_png(chart)); !s) return report(s.error());
+    if (!quiet) {
+        std::printf("%s: %zu configurations, truth %.0f ms -> %s/sweep.{csv,svg,png}\nPareto front:\n",
+                    args.positional[0].c_str(), result->points.size(), result->truth_ms, dir.string().c_str());
+        for (const SweepPoint& p : result->points)
+            if (p.pareto)
+                std::printf("  %-12s %8.2f ms  mean %.3f/255  max %.1f/255\n", configuration_label(p.config).c_str(),
+                            p.median_ms, p.mean_error, p.max_error);
+    }
+    return check_validation((*renderer)->validation_messages(), 0);
+}
+
+} // namespace glint::cli

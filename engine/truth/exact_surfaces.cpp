@@ -195,7 +195,10 @@ ExactScene::ExactScene(const Scene& scene, int teapot_tessellation) {
         }
         Scene single;
         single.objects.push_back(o);
-        single.objects.back().material = o.material;
+        // The exact surface of a zig-zag strip is its facets; a teapot's normals come from its
+        // patches. Averaged normals are a method under test, not the truth.
+        if (std::holds_alternative<ZigzagShape>(o.shape)) single.objects.back().normals = NormalMode::face;
+        if (std::holds_alternative<TeapotShape>(o.shape)) single.objects.back().normals = NormalMode::automatic;
         if (auto* t = std::get_if<TeapotShape>(&single.objects.back().shape))
             t->tessellation = std::max(t->tessellation, teapot_tessellation);
         single.materials = scene.materials;

@@ -43,8 +43,8 @@ INSTANTIATE_TEST_SUITE_P(LectureScenes, AutoQuality,
                          ::testing::Values("specular_highlight.json", "tube_light.json", "grid_shininess.json",
                                            "mach_bands.json", "positional_light.json", "spotlight_stage.json",
                                            "cube_averaged_normals.json"),
-                         [](const auto& info) {
-                             std::string n = info.param;
+                         [](const auto& param_info) {
+                             std::string n = param_info.param;
                              n = n.substr(0, n.find('.'));
                              for (char& c : n) if (c == '_') c = 'X';
                              return n;

@@ -61,8 +61,8 @@ TEST_P(Golden, LectureSceneMatchesGolden) {
     EXPECT_IMAGE_MATCHES(*img, "golden." + c.scene + "." + name_of(c.shading), golden_policy());
 }
 
-INSTANTIATE_TEST_SUITE_P(Lecture, Golden, ::testing::ValuesIn(cases()), [](const auto& info) {
-    return info.param.scene + "_" + name_of(info.param.shading);
+INSTANTIATE_TEST_SUITE_P(Lecture, Golden, ::testing::ValuesIn(cases()), [](const auto& param_info) {
+    return param_info.param.scene + "_" + name_of(param_info.param.shading);
 });
 
 } // namespace

@@ -281,5 +281,72 @@ TEST(Render, Msaa4ResolvesOnlyEdges) {
     EXPECT_GT(edge_diff, 100u);   // and edges are antialiased
 }
 
+
+TEST(Render, CompatGlClampsGouraudVertexColoursBeforeInterpolation) {
+    // A light bright enough to push vertex colours past 1: GL clamps each vertex, then
+    // interpolates, so the interior of a triangle stays at most 1 where one vertex saturates.
+    auto r = test::make_renderer();
+    ASSERT_TRUE(r);
+    Scene s = sphere_scene(Shading::gouraud, 12, 6);
+    s.lights[0].diffuse = dvec3(4.0);
+    s.render.clamp_vertex_colors = true;
+    auto gpu = r->render_float(s);
+    ASSERT_TRUE(gpu.ok());
+    WorldMesh w = build_world(s);
+    PipelineReference clamped = render_pipeline_reference(s, w);
+    s.render.clamp_vertex_colors = false;
+    PipelineReference unclamped = render_pipeline_reference(s, w);
+    Comparison c = compare(*gpu, clamped, silhouette_mask(clamped));
+    Comparison other = compare(*gpu, unclamped, silhouette_mask(unclamped));
+    std::printf("  gouraud, clamped vertices: max %.2e vs clamped reference, %.2e vs unclamped\n", c.max_error,
+                other.max_error);
+    EXPECT_LT(c.max_error, 1e-4);
+    EXPECT_GT(other.max_error, 0.05); // the two rules differ visibly on this scene
+}
+
+TEST(Render, FlatProvokingConventionLightsEachTriangleAtItsLastVertex) {
+    auto r = test::make_renderer();
+    ASSERT_TRUE(r);
+    Scene s = sphere_scene(Shading::flat, 12, 8);
+    s.render.flat_convention = FlatConvention::provoking;
+    auto gpu = r->render_float(s);
+    ASSERT_TRUE(gpu.ok());
+    WorldMesh w = build_world(s);
+    PipelineReference ref = render_pipeline_reference(s, w);
+    // Edges between the two triangles of a quad differ under this convention: mask by triangle.
+    std::vector<uint8_t> mask(ref.triangle.size(), 0);
+    for (int y = 0; y < gpu->height; ++y)
+        for (int x = 0; x < gpu->width; ++x)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int xx = std::clamp(x + dx, 0, gpu->width - 1), yy = std::clamp(y + dy, 0, gpu->height - 1);
+                    if (ref.triangle[size_t(yy) * gpu->width + xx] != ref.triangle[size_t(y) * gpu->width + x] ||
+                        ref.triangle[size_t(y) * gpu->width + x] == UINT32_MAX)
+                        mask[size_t(y) * gpu->width + x] = 1;
+                }
+    Comparison c = compare(*gpu, ref, mask);
+    EXPECT_GT(c.pixels, 5000u);
+    EXPECT_LT(c.max_error, 1e-5);
+}
+
+TEST(Render, SrgbOutputEncodesTheLinearColour) {
+    auto r = test::make_renderer();
+    ASSERT_TRUE(r);
+    Scene s = sphere_scene(Shading::phong);
+    auto linear = r->render_float(s);
+    s.render.srgb = true;
+    auto encoded = r->render(s);
+    ASSERT_TRUE(linear.ok() && encoded.ok());
+    int checked = 0;
+    for (int y = 0; y < s.render.height; y += 7)
+        for (int x = 0; x < s.render.width; x += 7)
+            for (int k = 0; k < 3; ++k) {
+                double expected = srgb_encode(linear->at(x, y)[k]) * 255.0;
+                EXPECT_NEAR(encoded->at(x, y)[k], expected, 0.6 + 1e-3 * expected) << x << "," << y;
+                ++checked;
+            }
+    EXPECT_GT(checked, 1000);
+}
+
 } // namespace
 } // namespace glint

@@ -4,3 +4,26 @@ target_include_directories(glint_bench PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(glint_bench PRIVATE glint benchmark::benchmark)
 target_compile_definitions(glint_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 glint_warnings(glint_bench)
+
+# The peer comparison of issue 6 (bench/compare_peer.py runs both, interleaved). glint_frames and
+# glint_osmesa_peer share bench_common.h: the same command line, scene loading and frame timing.
+add_executable(glint_frames glint_frames.cpp)
+target_include_directories(glint_frames PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(glint_frames PRIVATE glint)
+glint_warnings(glint_frames)
+
+# The OpenGL fixed-function peer through OSMesa (Debian: libosmesa6-dev). Optional: without it
+# the harness has nothing to compare against, but glint itself builds and tests as before.
+# libOSMesa exports the GL entry points itself; linking libGL as well would mix two dispatchers.
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+endif()
+if(OSMESA_FOUND)
+  add_executable(glint_osmesa_peer osmesa_peer.cpp)
+  target_include_directories(glint_osmesa_peer PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+  target_link_libraries(glint_osmesa_peer PRIVATE glint PkgConfig::OSMESA)
+  glint_warnings(glint_osmesa_peer)
+else()
+  message(STATUS "glint: OSMesa not found (pkg-config osmesa; Debian: libosmesa6-dev): skipping glint_osmesa_peer")
+endif()

@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-dev glslang-tools libglm-dev nlohmann-json3-dev libpng-dev libstb-dev
-  libtinygltf-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev
+  libtinygltf-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev libosmesa6-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -84,10 +84,7 @@ TEST(FailureModes, MachBandJumpEqualsTheDifferenceOfCentroidEvaluations) {
     Row row = middle_row(flat, ref, w);
     // The model at each face's centroid with its face normal, from the C++ reference.
     std::vector<PunctualLight> lights = punctual_lights(s.lights);
-    ShadeContext ctx;
-    ctx.lights = &lights;
-    ctx.global_ambient = s.global_ambient;
-    ctx.eye = s.camera.eye;
+    ShadeContext ctx = shade_context(s, lights);
     auto centroid_lum = [&](uint32_t f) {
         dvec3 c = glm::clamp(shade(ctx, s.materials[w.face_materials[f]], w.face_centroids[f], w.face_normals[f]),
                              dvec3(0), dvec3(1));

@@ -1,5 +1,7 @@
 #include "model/lighting.h"
 
+#include "scene/camera.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -66,6 +68,19 @@ dvec3 shade(const ShadeContext& ctx, const Material& m, dvec3 P, dvec3 N) {
     dvec3 c = base_term(m, ctx.global_ambient);
     for (const PunctualLight& light : *ctx.lights) c += light_contribution(light, m, P, N, V, ctx.options);
     return c;
+}
+
+ShadeContext shade_context(const Scene& scene, const std::vector<PunctualLight>& lights) {
+    const RenderSettings& r = scene.render;
+    ShadeContext ctx;
+    ctx.lights = &lights;
+    ctx.global_ambient = scene.global_ambient;
+    ctx.eye = scene.camera.eye;
+    ctx.view_dir = infinite_view_dir(scene.camera);
+    ctx.infinite_viewer = r.viewer == Viewer::infinite;
+    ctx.options.blinn = r.specular == SpecularModel::blinn;
+    ctx.options.specular = r.shading == Shading::gouraud ? r.gouraud_specular : true;
+    return ctx;
 }
 
 Material tinted(const Material& m, dvec3 tint) {

@@ -38,6 +38,11 @@ struct ShadeContext {
 };
 dvec3 shade(const ShadeContext& ctx, const Material& m, dvec3 P, dvec3 N);
 
+// The context a scene's render settings give: its camera, global ambient, viewer and specular
+// model; the specular term is off only for Gouraud with gouraud_specular = false. `lights` must
+// outlive the context.
+ShadeContext shade_context(const Scene& scene, const std::vector<PunctualLight>& lights);
+
 // The material a vertex sees: ka and kd multiplied by the vertex colour (glTF COLOR_0).
 Material tinted(const Material& m, dvec3 tint);
 

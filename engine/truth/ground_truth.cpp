@@ -97,13 +97,9 @@ GroundTruth render_ground_truth(const Scene& scene, const TruthOptions& opt) {
     std::vector<PunctualLight> lights = punctual_lights(punctual_only);
     for (int n = 8; n <= std::max(opt.max_order_1d, opt.max_order_2d); n *= 2) (void)gauss_legendre(n);
 
-    ShadeContext ctx;
-    ctx.lights = &lights;
-    ctx.global_ambient = scene.global_ambient;
-    ctx.eye = scene.camera.eye;
-    ctx.view_dir = infinite_view_dir(scene.camera);
-    ctx.infinite_viewer = r.viewer == Viewer::infinite;
-    ctx.options.blinn = r.specular == SpecularModel::blinn;
+    // The truth evaluates the full model (with specular) whatever the shading mode under test.
+    ShadeContext ctx = shade_context(scene, lights);
+    ctx.options.specular = true;
 
     ExactScene exact(scene, opt.teapot_tessellation);
     GroundTruth out;

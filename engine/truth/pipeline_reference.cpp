@@ -18,14 +18,7 @@ dvec3 clamp01(dvec3 c) { return glm::clamp(c, dvec3(0.0), dvec3(1.0)); }
 PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh& w, int threads) {
     const RenderSettings& r = scene.render;
     std::vector<PunctualLight> lights = punctual_lights(scene.lights, r.area_samples);
-    ShadeContext ctx;
-    ctx.lights = &lights;
-    ctx.global_ambient = scene.global_ambient;
-    ctx.eye = scene.camera.eye;
-    ctx.view_dir = infinite_view_dir(scene.camera);
-    ctx.infinite_viewer = r.viewer == Viewer::infinite;
-    ctx.options.blinn = r.specular == SpecularModel::blinn;
-    ctx.options.specular = r.shading == Shading::gouraud ? r.gouraud_specular : true;
+    ShadeContext ctx = shade_context(scene, lights);
 
     auto material_at = [&](uint32_t material, dvec3 tint) { return tinted(scene.materials[material], tint); };
 

@@ -27,3 +27,10 @@ if(OSMESA_FOUND)
 else()
   message(STATUS "glint: OSMesa not found (pkg-config osmesa; Debian: libosmesa6-dev): skipping glint_osmesa_peer")
 endif()
+
+# glint diff's metrics on large images (no file I/O); bench/diff_vs_peer.sh times the whole CLI
+# against ImageMagick.
+add_executable(glint_diff_bench diff_bench.cpp)
+target_include_directories(glint_diff_bench PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(glint_diff_bench PRIVATE glint benchmark::benchmark)
+glint_warnings(glint_diff_bench)

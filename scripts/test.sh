@@ -5,6 +5,20 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
+# Test-only dependency: the HTML report test (tests/html_report_browser_test.cpp) opens the report
+# in headless chromium and fails without it. Installed here, not in setup.sh, because only the
+# tests need it.
+if ! command -v chromium >/dev/null 2>&1; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "test: chromium is missing; run as root (or apt-get install chromium) so the browser test can run" >&2
+    exit 1
+  fi
+  echo "test: installing chromium"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q chromium  # with its recommended fonts, as the test was checked
+fi
+
 scripts/setup.sh build-ci -DGLINT_WERROR=ON
 ctest --test-dir build-ci --output-on-failure -j "$jobs"
 

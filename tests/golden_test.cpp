@@ -43,6 +43,8 @@ std::vector<Case> cases() {
 
 const char* name_of(Shading s) { return s == Shading::flat ? "flat" : s == Shading::gouraud ? "gouraud" : "phong"; }
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << "." << name_of(c.shading); }
+
 class Golden : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Golden, LectureSceneMatchesGolden) {

@@ -841,30 +841,92 @@ TEST(SceneJson, RejectsMeshWithoutLoader) {
     EXPECT_EQ(error_of(mesh_object("models/x.gltf")), "t.json: objects[0].mesh: model files are not supported yet");
 }
 
-TEST(SceneJson, CallsMeshLoaderWithThePathResolvedInTheSceneFolder) {
+// A one-triangle model with one material, one light and a camera, as a model loader returns it.
+Model triangle_model() {
+    Model m;
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    mesh->add_face({0, 1, 2});
+    Object o;
+    o.name = "tri";
+    o.shape = MeshShape{mesh, "tri"};
+    o.transform = glm::translate(dmat4(1.0), dvec3(10, 0, 0));
+    o.normals = NormalMode::face;
+    m.objects.push_back(o);
+    Material red;
+    red.name = "red";
+    red.kd = dvec3(1, 0, 0);
+    m.materials.push_back(red);
+    Light l;
+    l.type = LightType::spot;
+    l.position = dvec3(0, 2, 0);
+    l.direction = dvec3(0, -1, 0);
+    m.lights.push_back(l);
+    Camera c;
+    c.eye = dvec3(0, 0, 3);
+    c.target = dvec3(0, 0, 0);
+    m.camera = c;
+    return m;
+}
+
+TEST(SceneJson, CallsModelLoaderWithThePathResolvedInTheSceneFolder) {
     LoadOptions options;
     fs::path seen;
     std::string seen_json_path;
-    options.mesh_loader = [&](const fs::path& p, const std::string& jp) -> Result<std::shared_ptr<const Mesh>> {
+    options.model_loader = [&](const fs::path& p, const std::string& jp, const ModelOptions&) -> Result<Model> {
         seen = p;
         seen_json_path = jp;
-        auto mesh = std::make_shared<Mesh>();
-        mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-        mesh->add_face({0, 1, 2});
-        return std::shared_ptr<const Mesh>(mesh);
+        return triangle_model();
     };
     Scene s = scene_of(mesh_object("models/./sub/../x.gltf"), options);
     EXPECT_EQ(seen, fs::path("scenes/models/x.gltf"));
     EXPECT_EQ(seen_json_path, "objects[0].mesh");
+    ASSERT_EQ(s.objects.size(), 1u);
     const auto& shape = std::get<MeshShape>(s.objects[0].shape);
     ASSERT_TRUE(shape.mesh);
     EXPECT_EQ(shape.mesh->face_count(), 1u);
-    EXPECT_EQ(shape.source, "scenes/models/x.gltf");
+    EXPECT_EQ(shape.source, "tri");
 }
 
-TEST(SceneJson, PassesTheMeshLoadersErrorOn) {
+TEST(SceneJson, ExpandsAModelIntoItsObjectsMaterialsLightsAndCamera) {
     LoadOptions options;
-    options.mesh_loader = [](const fs::path& p, const std::string&) -> Result<std::shared_ptr<const Mesh>> {
+    options.model_loader = [](const fs::path&, const std::string&, const ModelOptions&) -> Result<Model> {
+        return triangle_model();
+    };
+    // "translate": [0, 1, 0] (mesh_object) composes with the model's own translation.
+    Scene s = scene_of(mesh_object("m.gltf"), options);
+    ASSERT_EQ(s.objects.size(), 1u);
+    EXPECT_EQ(s.objects[0].name, "objects[0]/tri");
+    expect_vec3(dvec3(s.objects[0].transform[3]), dvec3(10, 1, 0));
+    EXPECT_EQ(s.objects[0].normals, NormalMode::face);
+    ASSERT_EQ(s.materials.size(), 2u); // the scene's default, then the model's
+    EXPECT_EQ(s.objects[0].material, 1u);
+    EXPECT_EQ(s.materials[1].name, "red");
+    ASSERT_EQ(s.lights.size(), 1u);
+    expect_vec3(s.lights[0].position, dvec3(0, 3, 0));
+    expect_vec3(s.camera.eye, dvec3(0, 1, 3)); // the scene file has no camera: the model's
+    expect_vec3(s.camera.target, dvec3(0, 1, 0));
+}
+
+TEST(SceneJson, ObjectMaterialOverridesTheModelsAndFileCameraWins) {
+    LoadOptions options;
+    options.model_loader = [](const fs::path&, const std::string&, const ModelOptions&) -> Result<Model> {
+        return triangle_model();
+    };
+    Scene s = scene_of(R"({"camera": {"eye": [0, 0, 9]}, "materials": {"jade": {"kd": 0.5}},
+                          "objects": [{"mesh": "m.gltf", "material": "jade"}]})", options);
+    ASSERT_EQ(s.objects.size(), 1u);
+    EXPECT_EQ(s.materials.size(), 1u);
+    EXPECT_EQ(s.objects[0].material, 0u);
+    expect_vec3(s.camera.eye, dvec3(0, 0, 9));
+    EXPECT_TRUE(Contains(error_of(R"({"camera": {"eye": [0, 0, 9]}, "objects": [{"mesh": "m.gltf", "camera": 0}]})",
+                                  options),
+                         "objects[0].camera: the scene file has its own \"camera\""));
+}
+
+TEST(SceneJson, PassesTheModelLoadersErrorOn) {
+    LoadOptions options;
+    options.model_loader = [](const fs::path& p, const std::string&, const ModelOptions&) -> Result<Model> {
         return input_error(p.generic_string() + ": accessor 3 reads past its buffer");
     };
     EXPECT_EQ(error_of(mesh_object("m.gltf"), options), "scenes/m.gltf: accessor 3 reads past its buffer");

@@ -11,6 +11,9 @@ namespace glint::cli {
 
 int run_render(const std::vector<std::string>& args);
 int run_info(const std::vector<std::string>& args);
+// Exits with its own contract (0 pass, 1 warn, 2 fail, 3 mismatch, 4 unreadable, 5 usage, 6 output):
+// see docs/diff.md.
+int run_diff(const std::vector<std::string>& args);
 int run_truth(const std::vector<std::string>& args);
 int run_gallery(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);

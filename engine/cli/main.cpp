@@ -14,6 +14,7 @@ const char* kUsage =
     "  truth SCENE -o OUT.png    the ground truth: exact surfaces, area lights integrated (CPU)\n"
     "  sweep SCENE --out DIR     speed vs accuracy over shading x tessellation x area samples\n"
     "  gallery [GALLERY.json]    the lecture's figures as one labelled contact sheet\n"
+    "  diff EXPECTED ACTUAL      compare images or folders of images (own exit codes: see glint diff --help)\n"
     "  info                      Vulkan devices, driver, versions and the limits that matter\n"
     "\n"
     "`glint <command> --help` describes a command. Exit codes: 0 done, 2 bad usage or input, 1 other failures.\n";
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     }
     if (command == "render") return glint::cli::run_render(rest);
     if (command == "info") return glint::cli::run_info(rest);
+    if (command == "diff") return glint::cli::run_diff(rest);
     if (command == "truth") return glint::cli::run_truth(rest);
     if (command == "gallery") return glint::cli::run_gallery(rest);
     if (command == "sweep") return glint::cli::run_sweep(rest);

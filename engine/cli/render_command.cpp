@@ -2,6 +2,9 @@
 #include "cli/commands.h"
 
 #include "io/image_io.h"
+#include "io/model.h"
+#include "io/model_scene.h"
+#include "io/scene_defaults.h"
 #include "io/scene_json.h"
 
 #include <glint/renderer.h>
@@ -98,6 +101,32 @@ Status apply_flags(const Args& args, Scene& scene) {
     return Ok{};
 }
 
+bool is_model_file(const std::filesystem::path& p) {
+    std::string e = p.extension().string();
+    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e == ".gltf" || e == ".glb" || e == ".obj";
+}
+
+// A model file rendered directly: scene_from_model's defaults, then --compat's render defaults
+// (a model file has no render section to keep).
+// The model's warnings (features it ignored) go to stderr unless `quiet`.
+Result<Scene> load_model_scene(const std::filesystem::path& path, Compat compat, bool quiet) {
+    auto model = load_model(path);
+    if (!model) return model.error();
+    for (const std::string& w : model->warnings) {
+        if (!quiet) std::fprintf(stderr, "glint: %s: warning: %s\n", path.string().c_str(), w.c_str());
+    }
+    auto scene = scene_from_model(*model, path);
+    if (!scene) return scene;
+    SceneDefaults d = scene_defaults(compat);
+    RenderSettings& r = scene->render;
+    r.viewer = d.viewer;
+    r.specular = d.specular;
+    r.flat_convention = d.flat_convention;
+    r.clamp_vertex_colors = d.clamp_vertex_colors;
+    return scene;
+}
+
 Status check_extension(const std::string& flag, const std::filesystem::path& p, const char* ext) {
     std::string e = p.extension().string();
     for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -113,9 +142,10 @@ int run_render(const std::vector<std::string>& argv) {
     const Args& args = *parsed;
     if (args.help) {
         std::fputs(format_help("glint render SCENE -o OUT.png [options]",
-                               "Renders SCENE (a glint scene .json) offscreen with Vulkan and writes a PNG and/or a "
-                               "float image. Options override the scene file. Output files are written whole or not "
-                               "at all.",
+                               "Renders SCENE (a glint scene .json, or a model file: .gltf, .glb, .obj) offscreen "
+                               "with Vulkan and writes a PNG and/or a float image. A model file gets a camera framing "
+                               "it and, if it has no lights, a default light rig (docs/scene-format.md). Options "
+                               "override the scene file. Output files are written whole or not at all.",
                                kSpecs).c_str(), stdout);
         return 0;
     }
@@ -133,7 +163,8 @@ int run_render(const std::vector<std::string>& argv) {
         if (!e) return report(e.error());
         load.compat = *e;
     }
-    auto scene = load_scene(args.positional[0], load);
+    const std::filesystem::path input = args.positional[0];
+    auto scene = is_model_file(input) ? load_model_scene(input, load.compat, args.has("--quiet")) : load_scene(input, load);
     if (!scene) return report(scene.error());
     if (Status s = apply_flags(args, *scene); !s) return report(s.error());
 

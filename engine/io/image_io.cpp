@@ -167,14 +167,17 @@ void png_flush_fn(png_structp) {}
 // Appends one decoded RGBA row (8- or 16-bit, 16-bit big-endian as libpng gives it) as floats.
 void append_row(PngContext& ctx, const uint8_t* row) {
     const size_t n = size_t(ctx.width) * 4;
+    const size_t at = ctx.pixels.size();
+    ctx.pixels.resize(at + n);
+    float* out = ctx.pixels.data() + at;
     if (ctx.bit_depth == 16) {
         for (size_t i = 0; i < n; ++i) {
             const unsigned v = (unsigned(row[2 * i]) << 8) | row[2 * i + 1];
-            ctx.pixels.push_back(float(v) / 65535.0f);
+            out[i] = float(v) / 65535.0f;
         }
     } else {
         for (size_t i = 0; i < n; ++i)
-            ctx.pixels.push_back(float(row[i]) / 255.0f);
+            out[i] = float(row[i]) / 255.0f;
     }
 }
 
@@ -225,6 +228,10 @@ bool decode_png(const std::filesystem::path& path, PngContext& ctx) {
         // Row by row, growing the result as rows arrive, so a truncated or corrupt file fails
         // before the whole image has been allocated.
         ctx.row.resize(rowbytes);
+        // Reserve the whole result up front only when the file could hold it: deflate expands
+        // at most ~1032:1, so a claim beyond that is a lie that rows will expose.
+        if (double(rowbytes) * ctx.height <= 1032.0 * double(ctx.size))
+            ctx.pixels.reserve(size_t(ctx.width) * ctx.height * 4);
         for (uint32_t y = 0; y < ctx.height; ++y) {
             png_read_row(png, ctx.row.data(), nullptr);
             append_row(ctx, ctx.row.data());

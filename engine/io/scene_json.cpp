@@ -3,7 +3,7 @@
 //
 // Structure: one parse_* function per section of the file, each reading its fields through an
 // ObjectReader (io/json_reader.h) that rejects unknown keys. Failures throw FieldError (or
-// PassedError for a mesh loader's own Error) and become an input Error at parse_scene's boundary.
+// PassedError for a model loader's own Error) and become an input Error at parse_scene's boundary.
 #include "io/scene_json.h"
 
 #include "io/json_reader.h"
@@ -54,9 +54,17 @@ constexpr uint64_t max_light_samples = 65536;     // point lights after expandin
 
 constexpr Range positive_length{0, max_coordinate, /*lo_open=*/true};
 
-// A mesh loader's Error, passed on unchanged through the FieldError machinery.
+// A model loader's Error, passed on unchanged through the FieldError machinery.
 struct PassedError {
     Error error;
+};
+
+// A model file loaded for a `mesh` object; objects naming the same file (and camera) share it,
+// and its materials are appended to the scene once.
+struct LoadedModel {
+    Model model;
+    uint32_t material_offset = 0;
+    bool materials_added = false;
 };
 
 struct Context {
@@ -65,6 +73,10 @@ struct Context {
     std::filesystem::path base_dir;
     std::map<std::string, uint32_t> material_index;
     uint64_t faces = 0; // running total over all objects
+    bool file_has_camera = false;   // the scene file has a "camera" section
+    std::string camera_from;        // JSON path of the mesh object whose model camera is used
+    bool camera_chosen = false;     // ... because that object asked for it by name or index
+    std::map<std::string, LoadedModel> models; // by resolved path + camera choice
 };
 
 dvec3 nonzero_vec3(ObjectReader& r, std::string_view key, std::string_view why) {
@@ -380,14 +392,32 @@ std::filesystem::path resolve_model_path(const Json& j, const std::string& path,
     return resolved;
 }
 
-MeshShape parse_mesh(const Json& j, const std::string& path, Context& ctx) {
+// The object's `camera` field: which model camera to use (a name or an index).
+ModelOptions parse_model_camera(ObjectReader& r) {
+    ModelOptions options;
+    const Json* j = r.get("camera");
+    if (!j) return options;
+    std::string path = r.path_of("camera");
+    if (j->is_string()) {
+        options.camera_name = j->get<std::string>();
+    } else if (j->is_number_integer() || j->is_number_unsigned()) {
+        options.camera_index = size_t(json_io::read_int(*j, path, 0, 1 << 20));
+    } else {
+        fail(path, "expected a camera name (string) or index (integer) of the model file, got " + describe(*j));
+    }
+    return options;
+}
+
+LoadedModel& load_mesh_model(const Json& j, const std::string& path, const ModelOptions& options, Context& ctx) {
     std::filesystem::path resolved = resolve_model_path(j, path, ctx.base_dir);
-    if (!ctx.options.mesh_loader) fail(path, "model files are not supported yet");
-    Result<std::shared_ptr<const Mesh>> mesh = ctx.options.mesh_loader(resolved, path);
-    if (!mesh) throw PassedError{mesh.error()};
-    if (!mesh.value()) fail(path, "the model loader returned no mesh");
-    count_faces(mesh.value()->face_count(), path, ctx);
-    return MeshShape{mesh.value(), resolved.generic_string()};
+    if (!ctx.options.model_loader) fail(path, "model files are not supported yet");
+    std::string key = resolved.generic_string() + "\n" + (options.camera_name ? "n" + *options.camera_name : "") +
+                      (options.camera_index ? "i" + std::to_string(*options.camera_index) : "");
+    auto it = ctx.models.find(key);
+    if (it != ctx.models.end()) return it->second;
+    Result<Model> model = ctx.options.model_loader(resolved, path, options);
+    if (!model) throw PassedError{model.error()};
+    return ctx.models.emplace(key, LoadedModel{std::move(model).value(), 0, false}).first->second;
 }
 
 // translate * rotate Z * rotate Y * rotate X * scale: scale first, then rotate about X, Y, Z in
@@ -439,7 +469,9 @@ dmat4 parse_transform(ObjectReader& r) {
     return mat;
 }
 
-Object parse_object(const Json& j, size_t index, Context& ctx) {
+// Reads one entry of `objects` into the scene: one object for a shape, or one per model object
+// for a mesh (with the model's materials, lights and maybe camera).
+void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
     const std::string path = index_path("objects", index);
     ObjectReader r(j, path, "an object");
     Object object;
@@ -449,11 +481,21 @@ Object parse_object(const Json& j, size_t index, Context& ctx) {
     const Json* mesh = r.get("mesh");
     if (shape && mesh) fail(r.path_of("mesh"), "an object has a shape or a mesh, not both");
     if (!shape && !mesh) r.require("shape", "an object needs a shape (or a mesh)");
-    object.shape = shape ? parse_shape(*shape, r.path_of("shape"), ctx)
-                         : Shape(parse_mesh(*mesh, r.path_of("mesh"), ctx));
+    if (shape) object.shape = parse_shape(*shape, r.path_of("shape"), ctx);
+    if (shape) r.forbid("camera", "only a mesh object can choose one of its model's cameras");
+
+    ModelOptions model_options;
+    if (mesh) {
+        model_options = parse_model_camera(r);
+        if (r.has("camera") && ctx.file_has_camera) {
+            fail(r.path_of("camera"), "the scene file has its own \"camera\"; remove one of the two");
+        }
+    }
+    LoadedModel* loaded = mesh ? &load_mesh_model(*mesh, r.path_of("mesh"), model_options, ctx) : nullptr;
 
     object.transform = parse_transform(r);
 
+    std::optional<uint32_t> material;
     if (const Json* m = r.get("material")) {
         std::string name = json_io::read_string(*m, r.path_of("material"));
         auto it = ctx.material_index.find(name);
@@ -466,16 +508,77 @@ Object parse_object(const Json& j, size_t index, Context& ctx) {
                      (suggestion.empty() ? "" : "; did you mean " + suggestion + "?") +
                      " (defined: " + list_names(ctx.material_index) + ")");
         }
-        object.material = it->second;
+        material = it->second;
     }
-    if (auto v = r.enumeration<NormalMode>("normals", {{"auto", NormalMode::automatic},
-                                                       {"average", NormalMode::average},
-                                                       {"face", NormalMode::face}})) {
-        object.normals = *v;
-    }
-    if (auto v = r.number("crease_deg", {0, 180})) object.crease_deg = *v;
+    std::optional<NormalMode> normals = r.enumeration<NormalMode>(
+        "normals", {{"auto", NormalMode::automatic}, {"average", NormalMode::average}, {"face", NormalMode::face}});
+    std::optional<double> crease = r.number("crease_deg", {0, 180});
     r.finish();
-    return object;
+
+    auto add = [&](Object o) {
+        if (scene.objects.size() >= max_objects) {
+            fail(path, "the scene has more than " + std::to_string(max_objects) + " objects in all (model "
+                       "files count each of their objects)");
+        }
+        scene.objects.push_back(std::move(o));
+    };
+    if (!loaded) {
+        object.material = material.value_or(0);
+        object.normals = normals.value_or(NormalMode::automatic);
+        object.crease_deg = crease.value_or(0);
+        add(std::move(object));
+        return;
+    }
+
+    // A model: its objects placed by this object's transform; its materials unless this object
+    // names one; its lights placed the same way; its camera if the scene file has none.
+    Model& model = loaded->model;
+    const std::string mesh_path = r.path_of("mesh");
+    if (!material && !loaded->materials_added) {
+        if (scene.materials.size() + model.materials.size() > max_materials) {
+            fail(mesh_path, "the scene has more than " + std::to_string(max_materials) + " materials in all");
+        }
+        loaded->material_offset = uint32_t(scene.materials.size());
+        scene.materials.insert(scene.materials.end(), model.materials.begin(), model.materials.end());
+        loaded->materials_added = true;
+    }
+    for (const Object& mo : model.objects) {
+        const auto& ms = std::get<MeshShape>(mo.shape);
+        count_faces(ms.mesh ? ms.mesh->face_count() : 0, mesh_path, ctx);
+        Object o = mo;
+        o.name = object.name + "/" + mo.name;
+        o.transform = object.transform * mo.transform;
+        o.material = material ? *material : loaded->material_offset + mo.material;
+        if (normals) o.normals = *normals;
+        if (crease) o.crease_deg = *crease;
+        add(std::move(o));
+    }
+    const glm::dmat3 linear(object.transform);
+    for (Light light : model.lights) {
+        if (scene.lights.size() >= max_lights) {
+            fail(mesh_path, "the scene has more than " + std::to_string(max_lights) + " lights in all (its model "
+                            "files' lights count)");
+        }
+        light.position = dvec3(object.transform * glm::dvec4(light.position, 1.0));
+        light.direction = glm::normalize(linear * light.direction);
+        scene.lights.push_back(light);
+    }
+    // The first model camera wins, unless a later object chooses one explicitly (once).
+    const bool explicit_choice = r.has("camera");
+    if (explicit_choice && ctx.camera_chosen) {
+        fail(r.path_of("camera"), ctx.camera_from + " already chose the scene's camera; only one object may");
+    }
+    if (model.camera && !ctx.file_has_camera && (explicit_choice || ctx.camera_from.empty())) {
+        const Camera& c = *model.camera;
+        scene.camera.eye = dvec3(object.transform * glm::dvec4(c.eye, 1.0));
+        scene.camera.target = dvec3(object.transform * glm::dvec4(c.target, 1.0));
+        scene.camera.up = linear * c.up;
+        scene.camera.fov_y_deg = c.fov_y_deg;
+        scene.camera.near_plane = c.near_plane;
+        scene.camera.far_plane = c.far_plane;
+        ctx.camera_from = mesh_path;
+        ctx.camera_chosen = explicit_choice;
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -705,6 +808,7 @@ Scene parse_document(const Json& doc, Context& ctx) {
 
     if (const Json* j = root.get("camera")) parse_camera(*j, scene.camera);
     else parse_camera(Json::object(), scene.camera); // defaults still pass the same checks
+    ctx.file_has_camera = root.has("camera");
     if (const Json* j = root.get("image")) parse_image(*j, scene.render);
     parse_render(root.get("render"), scene.render, ctx.defaults);
     scene.global_ambient = root.color("ambient", max_light_color).value_or(ctx.defaults.global_ambient);
@@ -716,14 +820,16 @@ Scene parse_document(const Json& doc, Context& ctx) {
     if (objects.size() > max_objects) {
         fail("objects", "at most " + std::to_string(max_objects) + " objects, got " + std::to_string(objects.size()));
     }
-    for (size_t i = 0; i < objects.size(); ++i) scene.objects.push_back(parse_object(objects[i], i, ctx));
+    for (size_t i = 0; i < objects.size(); ++i) parse_object(objects[i], i, ctx, scene);
 
     if (const Json* lights = root.get("lights")) {
         if (!lights->is_array()) fail("lights", "expected an array of lights, got " + describe(*lights));
-        if (lights->size() > max_lights) {
-            fail("lights", "at most " + std::to_string(max_lights) + " lights, got " + std::to_string(lights->size()));
+        const size_t model_lights = scene.lights.size(); // punctual: one sample each
+        if (lights->size() + model_lights > max_lights) {
+            fail("lights", "at most " + std::to_string(max_lights) + " lights, got " + std::to_string(lights->size()) +
+                               (model_lights ? " and " + std::to_string(model_lights) + " from model files" : ""));
         }
-        uint64_t samples = 0;
+        uint64_t samples = model_lights;
         for (size_t i = 0; i < lights->size(); ++i) {
             Light light = parse_light((*lights)[i], i);
             bool area = light.type == LightType::area;
@@ -746,7 +852,7 @@ Scene parse_document(const Json& doc, Context& ctx) {
 
 Result<Scene> parse_scene(const std::string& text, const std::string& name,
                           const std::filesystem::path& base_dir, const LoadOptions& options) {
-    Context ctx{options, scene_defaults(options.compat), base_dir, {}, 0};
+    Context ctx{options, scene_defaults(options.compat), base_dir, {}, 0, false, {}, false, {}};
     try {
         Scene scene = parse_document(json_io::parse_json(text, max_nesting), ctx);
         scene.source = name;
@@ -783,7 +889,13 @@ Result<Scene> load_scene(const std::filesystem::path& path, const LoadOptions& o
     text << in.rdbuf();
     if (in.bad()) return input_error(name + ": cannot read the scene file: " + std::strerror(errno));
 
-    Result<Scene> scene = parse_scene(text.str(), name, path.parent_path(), options);
+    LoadOptions with_models = options;
+    if (!with_models.model_loader) {
+        with_models.model_loader = [](const fs::path& resolved, const std::string&, const ModelOptions& o) {
+            return load_model(resolved, o);
+        };
+    }
+    Result<Scene> scene = parse_scene(text.str(), name, path.parent_path(), with_models);
     if (scene) scene->source = path;
     return scene;
 }

@@ -1,6 +1,8 @@
 // Scene files (JSON). The format is documented in docs/scene-format.md.
 #pragma once
 
+#include "io/model.h"
+
 #include <glint/result.h>
 #include <glint/scene.h>
 
@@ -12,16 +14,18 @@
 namespace glint {
 
 // Loads the model file an object names with `"mesh": "models/x.gltf"`. `resolved` is the path
-// after the loader has checked it stays inside the scene's folder (no absolute path, no `..`
+// after the scene loader has checked it stays inside the scene's folder (no absolute path, no `..`
 // escape, no URI scheme, no symbolic link out); `json_path` (e.g. `objects[3].mesh`) is for
-// messages. The returned error is passed on as is, so it should name the file and the problem.
-using MeshLoader = std::function<Result<std::shared_ptr<const Mesh>>(
-    const std::filesystem::path& resolved, const std::string& json_path)>;
+// messages; `options` carries the object's `camera` choice. The returned error is passed on as
+// is, so it should name the file and the problem. load_model (io/model.h) is the usual one.
+using ModelLoader = std::function<Result<Model>(const std::filesystem::path& resolved, const std::string& json_path,
+                                                const ModelOptions& options)>;
 
 struct LoadOptions {
     Compat compat = Compat::none; // picks the defaults for values the file leaves out
-    // Unset: a `mesh` object is an input error ("model files are not supported yet").
-    MeshLoader mesh_loader;
+    // Unset: parse_scene treats a `mesh` object as an input error ("model files are not supported
+    // yet"); load_scene uses load_model.
+    ModelLoader model_loader;
 };
 
 // Parses and validates. Every error names the file, the JSON path (e.g. `lights[2].cutoff_deg`)
@@ -29,6 +33,7 @@ struct LoadOptions {
 //   "scenes/a.json: lights[2].cutoff_deg: must be in [0, 90] or 180, got 95".
 Result<Scene> load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
 // Same, from text; `name` stands for the file in messages and `base_dir` resolves model paths.
+// Unlike load_scene, parse_scene loads no model file unless options.model_loader is set.
 Result<Scene> parse_scene(const std::string& text, const std::string& name,
                           const std::filesystem::path& base_dir, const LoadOptions& options = {});
 

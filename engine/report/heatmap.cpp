@@ -1,20 +1,11 @@
 #include "report/heatmap.h"
 
+#include "report/canvas.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <vector>
-
-// stb_easy_font is a single C header with its implementation inline (static functions); it is
-// included here only, and its unused helpers and C idioms are not our warnings.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wshadow=local"
-#pragma GCC diagnostic ignored "-Wcast-align"
-#include <stb/stb_easy_font.h>
-#pragma GCC diagnostic pop
 
 namespace glint {
 
@@ -26,42 +17,14 @@ constexpr uint8_t viridis9[9][3] = {
     {0x27, 0xAD, 0x81}, {0x5D, 0xC8, 0x63}, {0xAA, 0xDC, 0x32}, {0xFD, 0xE7, 0x25},
 };
 
-constexpr std::array<uint8_t, 3> legend_background = {32, 32, 32};
-constexpr std::array<uint8_t, 3> legend_text = {230, 230, 230};
-
-void put(Image8& image, int x, int y, std::array<uint8_t, 3> c) {
-    if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
-    uint8_t* p = image.at(x, y);
-    p[0] = c[0];
-    p[1] = c[1];
-    p[2] = c[2];
-    p[3] = 255;
-}
-
-void fill(Image8& image, int x0, int y0, int x1, int y1, std::array<uint8_t, 3> c) {
-    for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y)
-        for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x) put(image, x, y, c);
-}
-
-void blit(Image8& dst, const Image8& src, int ox, int oy) {
-    for (int y = 0; y < src.height; ++y)
-        for (int x = 0; x < src.width; ++x) {
-            if (ox + x >= dst.width || oy + y >= dst.height) continue;
-            const uint8_t* s = src.at(x, y);
-            put(dst, ox + x, oy + y, {s[0], s[1], s[2]});
-        }
-}
+constexpr canvas::Rgb legend_background = {32, 32, 32};
+constexpr canvas::Rgb legend_text = {230, 230, 230};
 
 // "0", "0.0039", "1.5e-05": short labels for the scale bar.
 std::string tick_label(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3g", v);
     return buf;
-}
-
-int text_width(const std::string& text, int scale) {
-    std::string copy = text; // stb_easy_font takes char*
-    return stb_easy_font_width(copy.data()) * scale;
 }
 
 } // namespace
@@ -96,52 +59,37 @@ Image8 error_heatmap(const std::vector<float>& error, int width, int height, flo
             std::array<uint8_t, 3> c = (mask && (*mask)[i]) ? heatmap_excluded
                                        : std::isinf(e)       ? heatmap_nonfinite
                                                              : viridis(e * inv);
-            put(out, x, y, c);
+            uint8_t* p = out.at(x, y);
+            p[0] = c[0];
+            p[1] = c[1];
+            p[2] = c[2];
+            p[3] = 255;
         }
     return out;
-}
-
-int draw_text(Image8& image, int x, int y, const std::string& text, std::array<uint8_t, 3> colour, int scale) {
-    // ~270 bytes of vertices per character (stb_easy_font's estimate); 4 vertices of 16 bytes per quad.
-    std::vector<char> vbuf(text.size() * 300 + 64);
-    std::string copy = text;
-    const int quads = stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, vbuf.data(), int(vbuf.size()));
-    for (int q = 0; q < quads; ++q) {
-        float xs[4], ys[4];
-        for (int v = 0; v < 4; ++v) {
-            std::memcpy(&xs[v], vbuf.data() + (q * 4 + v) * 16, 4);
-            std::memcpy(&ys[v], vbuf.data() + (q * 4 + v) * 16 + 4, 4);
-        }
-        // Every quad is an axis-aligned rectangle on the font's integer grid.
-        const int x0 = int(std::lround(*std::min_element(xs, xs + 4))), x1 = int(std::lround(*std::max_element(xs, xs + 4)));
-        const int y0 = int(std::lround(*std::min_element(ys, ys + 4))), y1 = int(std::lround(*std::max_element(ys, ys + 4)));
-        fill(image, x + x0 * scale, y + y0 * scale, x + x1 * scale, y + y1 * scale, colour);
-    }
-    return text_width(text, scale);
 }
 
 Image8 with_scale_bar(const Image8& map, float scale_max) {
     const int w = std::max(map.width, scale_bar_min_width);
     Image8 out(w, map.height + scale_bar_height);
-    fill(out, 0, 0, w, out.height, legend_background);
-    blit(out, map, 0, 0);
+    canvas::fill(out, legend_background);
+    canvas::blit(out, map, 0, 0);
 
     // Bar: 8 px margins, 12 px tall, 6 px below the map; ticks under it; labels under the ticks.
     const int top = map.height + 6, bar_x0 = 8, bar_x1 = w - 8, bar_h = 12;
     for (int x = bar_x0; x < bar_x1; ++x) {
         const float t = float(x - bar_x0) / float(std::max(1, bar_x1 - 1 - bar_x0));
-        fill(out, x, top, x + 1, top + bar_h, viridis(t));
+        canvas::fill_rect(out, x, top, x + 1, top + bar_h, viridis(t));
     }
     const int ticks = std::clamp((bar_x1 - bar_x0) / 90 + 1, 2, 6);
     for (int i = 0; i < ticks; ++i) {
         const double f = double(i) / double(ticks - 1);
         const int tx = bar_x0 + int(std::lround(f * double(bar_x1 - 1 - bar_x0)));
-        fill(out, tx, top + bar_h, tx + 1, top + bar_h + 4, legend_text);
+        canvas::fill_rect(out, tx, top + bar_h, tx + 1, top + bar_h + 4, legend_text);
         const std::string label = tick_label(f * double(scale_max));
-        const int lw = text_width(label, 2);
+        const int lw = canvas::text_width(label, 2);
         // Centred under the tick, kept inside the strip.
         const int lx = std::clamp(tx - lw / 2, 2, w - 2 - lw);
-        draw_text(out, lx, top + bar_h + 6, label, legend_text, 2);
+        canvas::text(out, lx, top + bar_h + 6, label, legend_text, 2);
     }
     return out;
 }
@@ -163,13 +111,13 @@ Image8 side_by_side(const ImageF& expected, const ImageF& actual, const Image8& 
     constexpr int gutter = 4, label_h = 20;
     const int w = expected.width, h = expected.height;
     Image8 strip(3 * w + 2 * gutter, label_h + h);
-    fill(strip, 0, 0, strip.width, strip.height, legend_background);
+    canvas::fill(strip, legend_background);
     const char* labels[3] = {"expected", "actual", "diff"};
     const int label_scale = w >= 100 ? 2 : 1; // "expected" is 48 font pixels wide at scale 1
-    for (int i = 0; i < 3; ++i) draw_text(strip, i * (w + gutter) + 2, 3, labels[i], legend_text, label_scale);
-    blit(strip, to_display(expected), 0, label_h);
-    blit(strip, to_display(actual), w + gutter, label_h);
-    blit(strip, heatmap, 2 * (w + gutter), label_h);
+    for (int i = 0; i < 3; ++i) canvas::text(strip, i * (w + gutter) + 2, 3, labels[i], legend_text, label_scale);
+    canvas::blit(strip, to_display(expected), 0, label_h);
+    canvas::blit(strip, to_display(actual), w + gutter, label_h);
+    canvas::blit(strip, heatmap, 2 * (w + gutter), label_h);
     return with_scale_bar(strip, scale_max);
 }
 

@@ -44,10 +44,6 @@ Image8 with_scale_bar(const Image8& map, float scale_max);
 // encoding, as glint writes linear PNGs by default). Sizes must match.
 Image8 side_by_side(const ImageF& expected, const ImageF& actual, const Image8& heatmap, float scale_max);
 
-// Text in stb_easy_font's bitmap font (public domain, libstb-dev), each font pixel drawn as a
-// scale x scale block, top-left at (x, y); clipped to the image. Returns the width drawn.
-int draw_text(Image8& image, int x, int y, const std::string& text, std::array<uint8_t, 3> colour, int scale = 1);
-
 // An ImageF as 8-bit display bytes: RGB clamped to [0, 1], alpha forced opaque; non-finite -> 0.
 Image8 to_display(const ImageF& image);
 

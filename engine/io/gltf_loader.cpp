@@ -1,0 +1,1066 @@
+// glTF 2.0 -> Model. tinygltf parses the document and fetches buffers; everything it hands back is
+// checked here before use (tinygltf 2.7 does not check accessor bounds, index values, node
+// hierarchies or enum values).
+//
+// Layers of defence for file access, since a model file is untrusted:
+// 1. before tinygltf runs, every buffers[i].uri and images[i].uri is checked lexically
+//    (model_io::uri_problem), so a bad URI gets a message that names the field;
+// 2. tinygltf's file system callbacks are ours: they open only the buffer files that passed (1),
+//    resolved with symbolic links inside the model's folder, each at most max_file_bytes. Image
+//    files are never read (textures are ignored), and nothing is ever written.
+//
+// Structure: a Loader holds the tinygltf model and the output; one method per glTF section.
+// Failures throw GltfError and become an input Error naming the file at load_gltf's boundary.
+#include "io/gltf_loader.h"
+
+#include "io/json_reader.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+// The implementation lives in Debian's shared libtinygltf (built with its default options: stb
+// image on, file system on), so this only declares it. The declarations do not depend on those
+// options except for default member initialisers, which we override anyway.
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+namespace glint {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// How KHR_lights_punctual's intensity (candela for point and spot, lux for directional) becomes
+// the model's light colour: Id = Is = color * intensity * this. Documented in scene-format.md.
+constexpr double light_intensity_scale = 1.0;
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double max_light_value = 1e6;     // = the scene file's limit on light colours
+constexpr size_t max_nodes = 1 << 20;       // nodes instanced while walking the scene
+
+struct GltfError {
+    std::string what;
+    std::string where = ""; // ":line:column" of a JSON syntax error, written right after the file name
+};
+
+[[noreturn]] void fail(std::string what) { throw GltfError{std::move(what)}; }
+
+std::string idx(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
+
+std::string num(double v) { return json_io::format_number(v); }
+
+const char* mode_name(int mode) {
+    switch (mode) {
+    case TINYGLTF_MODE_POINTS: return "POINTS";
+    case TINYGLTF_MODE_LINE: return "LINES";
+    case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
+    case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
+    case TINYGLTF_MODE_TRIANGLES: return "TRIANGLES";
+    case TINYGLTF_MODE_TRIANGLE_STRIP: return "TRIANGLE_STRIP";
+    case TINYGLTF_MODE_TRIANGLE_FAN: return "TRIANGLE_FAN";
+    }
+    return nullptr;
+}
+
+// Same decoding as tinygltf's (dlib's urldecode, '+' included), so the check sees the path
+// tinygltf will ask for.
+std::string percent_decode(const std::string& s) {
+    auto hex = [](char c) -> int {
+        if (c >= '0' && c <= '9') return c - '0';
+        if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+        return 0;
+    };
+    std::string out;
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '+') out += ' ';
+        else if (s[i] == '%' && s.size() > i + 2) {
+            out += char((hex(s[i + 1]) << 4) | hex(s[i + 2]));
+            i += 2;
+        } else out += s[i];
+    }
+    return out;
+}
+
+bool is_data_uri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
+
+// ---------------------------------------------------------------------------------------------
+// File access for tinygltf
+
+// What tinygltf may open: exactly the buffer files that passed the URI check, by canonical path.
+struct FileGate {
+    std::set<std::string> allowed;
+    uint64_t bytes_read = 0;
+};
+
+bool gate_file_exists(const std::string& path, void* user) {
+    const auto* gate = static_cast<const FileGate*>(user);
+    std::error_code ec;
+    fs::path real = fs::canonical(fs::path(path), ec);
+    return !ec && gate->allowed.count(real.string()) > 0;
+}
+
+std::string gate_expand_path(const std::string& path, void*) { return path; } // no ~ or $VAR expansion
+
+bool gate_read_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    auto* gate = static_cast<FileGate*>(user);
+    std::error_code ec;
+    fs::path real = fs::canonical(fs::path(path), ec);
+    if (ec || gate->allowed.count(real.string()) == 0) {
+        if (err) *err += "refused to open " + path + ": not a buffer file inside the model's folder\n";
+        return false;
+    }
+    Result<std::string> bytes = model_io::read_file(real, path);
+    if (!bytes) {
+        if (err) *err += bytes.error().message + "\n";
+        return false;
+    }
+    gate->bytes_read += bytes->size();
+    if (gate->bytes_read > model_io::max_total_bytes) {
+        if (err) *err += "the model's files exceed " + std::to_string(model_io::max_total_bytes) + " bytes in all\n";
+        return false;
+    }
+    out->assign(bytes->begin(), bytes->end());
+    return true;
+}
+
+bool gate_write_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err += "writing files is not allowed\n";
+    return false;
+}
+
+// Textures are out of scope: image bytes are dropped without decoding (and stb_image never sees
+// untrusted data).
+bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                  void*) {
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The JSON before tinygltf: syntax (with line and column), nesting depth, URIs.
+
+// The JSON chunk of a .glb; checks the container's header and chunk sizes.
+std::string glb_json(const std::string& bytes) {
+    auto u32 = [&](size_t at) {
+        uint32_t v;
+        std::memcpy(&v, bytes.data() + at, 4);
+        return v; // glTF is little-endian, as is every platform glint builds on
+    };
+    if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) {
+        fail("not a binary glTF file (no 'glTF' magic in the first 4 bytes)");
+    }
+    if (u32(4) != 2) fail("binary glTF version " + std::to_string(u32(4)) + " is not supported; only version 2");
+    uint64_t length = u32(8);
+    if (length > bytes.size()) {
+        fail("the header's length " + std::to_string(length) + " is more than the file's " +
+             std::to_string(bytes.size()) + " bytes");
+    }
+    uint64_t json_length = u32(12);
+    if (u32(16) != 0x4E4F534Au) fail("the first chunk is not the JSON chunk");
+    if (20 + json_length > length) {
+        fail("the JSON chunk's length " + std::to_string(json_length) + " runs past the end of the file");
+    }
+    return bytes.substr(20, size_t(json_length));
+}
+
+// Extensions whose absence from glint would make a file render wrongly when required: a required
+// extension not listed here is an error (the glTF spec requires refusing such files).
+bool supported_required_extension(const std::string& name) {
+    static const std::set<std::string> names = {
+        "KHR_lights_punctual", "KHR_materials_specular", "KHR_materials_emissive_strength",
+        "KHR_mesh_quantization",
+        // Texture extensions change nothing when textures are ignored.
+        "KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
+    };
+    return names.count(name) > 0;
+}
+
+// Checks what tinygltf would take on trust and returns the buffer files it may open.
+FileGate check_document(const std::string& json_text, const fs::path& folder) {
+    json_io::Json doc;
+    try {
+        doc = json_io::parse_json(json_text, 64);
+    } catch (const json_io::FieldError& e) {
+        std::string where = e.line > 0 ? ":" + std::to_string(e.line) + ":" + std::to_string(e.column) : "";
+        throw GltfError{(e.path.empty() ? "" : e.path + ": ") + e.what, where};
+    }
+    if (!doc.is_object()) fail("expected a glTF JSON object at the top level, got " + json_io::describe(doc));
+
+    if (auto it = doc.find("extensionsRequired"); it != doc.end() && it->is_array()) {
+        for (size_t i = 0; i < it->size(); ++i) {
+            const auto& e = (*it)[i];
+            if (e.is_string() && !supported_required_extension(e.get<std::string>())) {
+                fail(idx("extensionsRequired", i) + ": the file requires extension " + e.get<std::string>() +
+                     ", which glint does not support");
+            }
+        }
+    }
+
+    FileGate gate;
+    for (const char* array : {"buffers", "images"}) {
+        auto it = doc.find(array);
+        if (it == doc.end() || !it->is_array()) continue;
+        for (size_t i = 0; i < it->size(); ++i) {
+            const auto& item = (*it)[i];
+            if (!item.is_object()) continue;
+            auto u = item.find("uri");
+            if (u == item.end() || !u->is_string()) continue;
+            std::string uri = u->get<std::string>();
+            if (is_data_uri(uri)) continue;
+            std::string path = idx(array, i) + ".uri";
+            std::string decoded = percent_decode(uri);
+            std::string problem = model_io::uri_problem(decoded);
+            if (!problem.empty()) fail(path + ": " + problem + ", got " + json_io::describe(*u));
+            if (std::strcmp(array, "images") == 0) continue; // checked, never opened
+            Result<fs::path> real = model_io::resolve_inside(folder, decoded);
+            if (!real) fail(path + ": cannot open " + json_io::describe(*u) + ": " + real.error().message);
+            gate.allowed.insert(real->string());
+        }
+    }
+    return gate;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Accessors
+
+int component_bytes(int type) {
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    }
+    return 0;
+}
+
+const char* component_name(int type) {
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
+    }
+    return "?";
+}
+
+int type_components(int type) {
+    switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+    }
+    return 0; // matrices: no attribute glint reads uses them
+}
+
+// A checked window onto an accessor's elements: element i starts at data + i * stride and holds
+// `components` values of `component_type`, all inside the buffer. data == nullptr means an
+// accessor without a bufferView (all zeros, as the spec says).
+struct AccessorView {
+    const unsigned char* data = nullptr;
+    size_t count = 0;
+    size_t stride = 0;
+    int component_type = 0;
+    int components = 0;
+    bool normalized = false;
+
+    double get(size_t i, int c) const {
+        if (!data) return 0.0;
+        const unsigned char* p = data + i * stride + size_t(c) * size_t(component_bytes(component_type));
+        auto load = [p](auto v) {
+            std::memcpy(&v, p, sizeof v);
+            return v;
+        };
+        switch (component_type) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return double(load(float()));
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+            double v = load(uint8_t());
+            return normalized ? v / 255.0 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            double v = load(uint16_t());
+            return normalized ? v / 65535.0 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            double v = load(int8_t());
+            return normalized ? std::max(v / 127.0, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            double v = load(int16_t());
+            return normalized ? std::max(v / 32767.0, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return double(load(uint32_t()));
+        }
+        return 0.0;
+    }
+    uint32_t index(size_t i) const {
+        if (!data) return 0;
+        const unsigned char* p = data + i * stride;
+        switch (component_type) {
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            uint16_t v;
+            std::memcpy(&v, p, 2);
+            return v;
+        }
+        default: {
+            uint32_t v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+        }
+    }
+};
+
+struct AccessorRule {
+    std::initializer_list<int> types;           // TINYGLTF_TYPE_*
+    std::initializer_list<int> component_types; // TINYGLTF_COMPONENT_TYPE_*
+};
+
+// ---------------------------------------------------------------------------------------------
+
+class Loader {
+public:
+    Loader(const tinygltf::Model& gltf, const ModelOptions& options, std::string source)
+        : g_(gltf), options_(options), source_(std::move(source)) {}
+
+    Model run() {
+        check_lights();
+        materials();
+        walk_scene();
+        model_io::compute_bounds(model_);
+        choose_camera();
+        warnings();
+        return std::move(model_);
+    }
+
+private:
+    const tinygltf::Model& g_;
+    const ModelOptions& options_;
+    std::string source_;
+    Model model_;
+
+    struct Primitive {
+        std::shared_ptr<const Mesh> mesh;
+        uint32_t material;
+        bool has_normals;
+    };
+    std::map<int, std::vector<Primitive>> meshes_; // by glTF mesh index, built on first use
+    std::vector<Light> gltf_lights_;               // KHR_lights_punctual lights, before placement
+    uint64_t vertices_ = 0, faces_ = 0;
+    int default_material_ = -1;
+    bool morph_targets_ = false, skins_ = false;
+
+    struct CameraPlacement {
+        int camera;
+        dmat4 world;
+    };
+    std::vector<CameraPlacement> cameras_; // in traversal order
+
+    // --- accessors ---------------------------------------------------------------------------
+
+    AccessorView view(int index, const std::string& what, const AccessorRule& rule) const {
+        if (index < 0 || size_t(index) >= g_.accessors.size()) {
+            fail(what + ": accessor " + std::to_string(index) + " does not exist (the file has " +
+                 std::to_string(g_.accessors.size()) + ")");
+        }
+        const tinygltf::Accessor& a = g_.accessors[size_t(index)];
+        const std::string name = what + " (" + idx("accessors", size_t(index)) + ")";
+        if (a.sparse.isSparse) fail(name + ": sparse accessors are not supported");
+
+        int components = type_components(a.type);
+        if (std::find(rule.types.begin(), rule.types.end(), a.type) == rule.types.end() || components == 0) {
+            std::string allowed;
+            for (int t : rule.types) allowed += (allowed.empty() ? "" : " or ") + std::string(t == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC" + std::to_string(type_components(t)));
+            fail(name + ": type must be " + allowed);
+        }
+        if (std::find(rule.component_types.begin(), rule.component_types.end(), a.componentType) ==
+            rule.component_types.end()) {
+            std::string allowed;
+            for (int t : rule.component_types) allowed += (allowed.empty() ? "" : ", ") + std::string(component_name(t));
+            fail(name + ": componentType " + std::to_string(a.componentType) + " is not allowed here; expected " +
+                 allowed);
+        }
+        if (a.count == 0) fail(name + ": count must be at least 1");
+        if (a.count > model_io::max_vertices) {
+            fail(name + ": count " + std::to_string(a.count) + " is more than glint's limit of " +
+                 std::to_string(model_io::max_vertices));
+        }
+
+        AccessorView v;
+        v.count = a.count;
+        v.component_type = a.componentType;
+        v.components = components;
+        v.normalized = a.normalized;
+        const uint64_t element = uint64_t(components) * uint64_t(component_bytes(a.componentType));
+        if (a.bufferView < 0) return v; // zeros
+
+        if (size_t(a.bufferView) >= g_.bufferViews.size()) {
+            fail(name + ": bufferView " + std::to_string(a.bufferView) + " does not exist (the file has " +
+                 std::to_string(g_.bufferViews.size()) + ")");
+        }
+        const std::string view_name = idx("bufferViews", size_t(a.bufferView));
+        const tinygltf::BufferView& bv = g_.bufferViews[size_t(a.bufferView)];
+        if (bv.buffer < 0 || size_t(bv.buffer) >= g_.buffers.size()) {
+            fail(view_name + ": buffer " + std::to_string(bv.buffer) + " does not exist (the file has " +
+                 std::to_string(g_.buffers.size()) + ")");
+        }
+        const tinygltf::Buffer& buffer = g_.buffers[size_t(bv.buffer)];
+        const uint64_t buffer_size = buffer.data.size();
+        // Sizes come from JSON numbers: compare without overflowing (each is < 2^64, sums of two
+        // are checked against a bound first).
+        if (uint64_t(bv.byteOffset) > buffer_size || uint64_t(bv.byteLength) > buffer_size - bv.byteOffset) {
+            fail(view_name + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
+                 std::to_string(bv.byteLength) + " is past the end of " + idx("buffers", size_t(bv.buffer)) +
+                 " (" + std::to_string(buffer_size) + " bytes)");
+        }
+        uint64_t stride = bv.byteStride == 0 ? element : uint64_t(bv.byteStride);
+        if (stride < element || stride > 252) {
+            fail(view_name + ": byteStride " + std::to_string(bv.byteStride) + " must be 0 or in [" +
+                 std::to_string(element) + ", 252] for " + name);
+        }
+        // The last element ends at byteOffset + (count - 1) * stride + element; count and stride
+        // are bounded above, so this cannot overflow.
+        uint64_t end = uint64_t(a.count - 1) * stride + element;
+        if (uint64_t(a.byteOffset) > bv.byteLength || end > uint64_t(bv.byteLength) - a.byteOffset) {
+            fail(name + ": reads past the end of its bufferView: byteOffset " + std::to_string(a.byteOffset) +
+                 " + " + std::to_string(a.count) + " elements at stride " + std::to_string(stride) + " need " +
+                 std::to_string(uint64_t(a.byteOffset) + end) + " bytes, but " + view_name + " has " +
+                 std::to_string(bv.byteLength));
+        }
+        v.data = buffer.data.data() + bv.byteOffset + a.byteOffset;
+        v.stride = size_t(stride);
+        return v;
+    }
+
+    // --- meshes ------------------------------------------------------------------------------
+
+    const std::vector<Primitive>& mesh(int index, const std::string& node_name) {
+        if (index < 0 || size_t(index) >= g_.meshes.size()) {
+            fail(node_name + ".mesh: mesh " + std::to_string(index) + " does not exist (the file has " +
+                 std::to_string(g_.meshes.size()) + ")");
+        }
+        auto it = meshes_.find(index);
+        if (it != meshes_.end()) return it->second;
+        std::vector<Primitive> prims;
+        const tinygltf::Mesh& m = g_.meshes[size_t(index)];
+        for (size_t p = 0; p < m.primitives.size(); ++p) {
+            prims.push_back(primitive(m.primitives[p], idx("meshes", size_t(index)) + "." + idx("primitives", p)));
+        }
+        return meshes_.emplace(index, std::move(prims)).first->second;
+    }
+
+    Primitive primitive(const tinygltf::Primitive& prim, const std::string& path) {
+        int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+        const char* mode_text = mode_name(mode);
+        if (!mode_text) fail(path + ": mode " + std::to_string(prim.mode) + " is not a glTF primitive mode");
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            fail(path + ": mode " + std::string(mode_text) + " is not supported; only triangles, strips and fans");
+        }
+        if (!prim.targets.empty()) morph_targets_ = true;
+
+        auto attr = prim.attributes.find("POSITION");
+        if (attr == prim.attributes.end()) fail(path + ": has no POSITION attribute");
+        using C = std::initializer_list<int>;
+        const C float_or_quantized = {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+        const std::string pos_name = path + ".attributes.POSITION";
+        AccessorView pos = view(attr->second, pos_name, {{TINYGLTF_TYPE_VEC3}, float_or_quantized});
+        const size_t n = pos.count;
+        vertices_ += n;
+        if (vertices_ > model_io::max_vertices) {
+            fail(pos_name + ": the model has more than " + std::to_string(model_io::max_vertices) + " vertices in all");
+        }
+
+        auto mesh = std::make_shared<Mesh>();
+        mesh->positions.resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            dvec3 p(pos.get(i, 0), pos.get(i, 1), pos.get(i, 2));
+            for (int c = 0; c < 3; ++c) {
+                if (!std::isfinite(p[c]) || std::fabs(p[c]) > model_io::max_coordinate) {
+                    fail(pos_name + " (" + idx("accessors", size_t(attr->second)) + "): vertex " + std::to_string(i) +
+                         " has a non-finite or huge coordinate (" + num(p[c]) + ")");
+                }
+            }
+            mesh->positions[i] = p;
+        }
+
+        bool has_normals = false;
+        if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
+            const std::string name = path + ".attributes.NORMAL";
+            AccessorView nv = view(it->second, name,
+                                   {{TINYGLTF_TYPE_VEC3},
+                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT}});
+            if (nv.count != n) {
+                fail(name + ": has " + std::to_string(nv.count) + " elements, POSITION has " + std::to_string(n));
+            }
+            mesh->normals.resize(n);
+            for (size_t i = 0; i < n; ++i) {
+                dvec3 v(nv.get(i, 0), nv.get(i, 1), nv.get(i, 2));
+                if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
+                    fail(name + ": normal " + std::to_string(i) + " is not finite");
+                }
+                double len = glm::length(v);
+                // Zero-length normals stay zero: with_normals replaces them by the averaged one.
+                mesh->normals[i] = len > 1e-30 ? v / len : dvec3(0.0);
+            }
+            has_normals = true;
+        }
+
+        if (auto it = prim.attributes.find("COLOR_0"); it != prim.attributes.end()) {
+            const std::string name = path + ".attributes.COLOR_0";
+            AccessorView cv = view(it->second, name,
+                                   {{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
+                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}});
+            if (cv.count != n) {
+                fail(name + ": has " + std::to_string(cv.count) + " elements, POSITION has " + std::to_string(n));
+            }
+            cv.normalized = true; // integer colours are normalized by definition
+            mesh->colors.resize(n);
+            for (size_t i = 0; i < n; ++i) {
+                dvec3 c(cv.get(i, 0), cv.get(i, 1), cv.get(i, 2)); // alpha ignored
+                for (int k = 0; k < 3; ++k) {
+                    if (!std::isfinite(c[k]) || c[k] < 0 || c[k] > max_light_value) {
+                        fail(name + ": colour " + std::to_string(i) + " has a component outside [0, 1e6] (" +
+                             num(c[k]) + ")");
+                    }
+                }
+                mesh->colors[i] = c;
+            }
+        }
+
+        // Indices, or 0..n-1 for a non-indexed primitive.
+        std::vector<uint32_t> indices;
+        if (prim.indices >= 0) {
+            const std::string name = path + ".indices";
+            AccessorView iv = view(prim.indices, name,
+                                   {{TINYGLTF_TYPE_SCALAR},
+                                    {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}});
+            indices.resize(iv.count);
+            for (size_t i = 0; i < iv.count; ++i) {
+                uint32_t k = iv.index(i);
+                if (k >= n) {
+                    fail(name + " (" + idx("accessors", size_t(prim.indices)) + "): index " + std::to_string(k) +
+                         " at position " + std::to_string(i) + " is out of range; POSITION has " +
+                         std::to_string(n) + " vertices");
+                }
+                indices[i] = k;
+            }
+        } else {
+            indices.resize(n);
+            for (size_t i = 0; i < n; ++i) indices[i] = uint32_t(i);
+        }
+
+        // Triangles per the spec's rules for each mode; triangles that repeat a vertex (strip
+        // restarts, degenerate joins) are dropped.
+        const size_t m = indices.size();
+        if (mode == TINYGLTF_MODE_TRIANGLES && m % 3 != 0) {
+            fail(path + ": TRIANGLES needs a multiple of 3 indices, got " + std::to_string(m));
+        }
+        if (m < 3) fail(path + ": needs at least 3 vertices for a triangle, got " + std::to_string(m));
+        size_t triangles = mode == TINYGLTF_MODE_TRIANGLES ? m / 3 : m - 2;
+        faces_ += triangles;
+        if (faces_ > model_io::max_faces) {
+            fail(path + ": the model has more than " + std::to_string(model_io::max_faces) + " triangles in all");
+        }
+        mesh->face_indices.reserve(triangles * 3);
+        mesh->face_offsets.reserve(triangles + 1);
+        for (size_t t = 0; t < triangles; ++t) {
+            uint32_t a, b, c;
+            if (mode == TINYGLTF_MODE_TRIANGLES) {
+                a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
+            } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+                // Odd triangles swap their first two vertices to keep the winding.
+                a = indices[t + (t % 2)], b = indices[t + 1 - (t % 2)], c = indices[t + 2];
+            } else {
+                a = indices[t + 1], b = indices[t + 2], c = indices[0];
+            }
+            if (a == b || b == c || a == c) continue;
+            mesh->add_face({a, b, c});
+        }
+
+        uint32_t material;
+        if (prim.material >= 0) {
+            if (size_t(prim.material) >= g_.materials.size()) {
+                fail(path + ".material: material " + std::to_string(prim.material) + " does not exist (the file has " +
+                     std::to_string(g_.materials.size()) + ")");
+            }
+            material = uint32_t(prim.material);
+        } else {
+            if (default_material_ < 0) {
+                default_material_ = int(model_.materials.size());
+                model_.materials.push_back(model_io::default_material());
+            }
+            material = uint32_t(default_material_);
+        }
+        return {std::move(mesh), material, has_normals};
+    }
+
+    // --- materials ---------------------------------------------------------------------------
+
+    static double factor(const tinygltf::Value& ext, const char* key, double fallback, const std::string& path) {
+        if (!ext.IsObject() || !ext.Has(key)) return fallback;
+        const tinygltf::Value& v = ext.Get(key);
+        if (!v.IsNumber()) fail(path + "." + key + ": expected a number");
+        return v.GetNumberAsDouble();
+    }
+
+    void materials() {
+        bool textures = !g_.textures.empty() || !g_.images.empty();
+        for (size_t i = 0; i < g_.materials.size(); ++i) {
+            const tinygltf::Material& gm = g_.materials[i];
+            const std::string path = idx("materials", i);
+            const auto& pbr = gm.pbrMetallicRoughness;
+            auto check = [&](double v, const std::string& field, double lo, double hi) {
+                if (!std::isfinite(v) || v < lo || v > hi) {
+                    fail(path + "." + field + ": must be in [" + num(lo) + ", " + num(hi) + "], got " + num(v));
+                }
+                return v;
+            };
+            dvec3 base(1.0);
+            if (!pbr.baseColorFactor.empty()) {
+                if (pbr.baseColorFactor.size() != 4) fail(path + ".pbrMetallicRoughness.baseColorFactor: expected 4 numbers");
+                for (int c = 0; c < 3; ++c) {
+                    base[c] = check(pbr.baseColorFactor[size_t(c)], "pbrMetallicRoughness.baseColorFactor", 0, 1);
+                }
+            }
+            double metallic = check(pbr.metallicFactor, "pbrMetallicRoughness.metallicFactor", 0, 1);
+            double roughness = check(pbr.roughnessFactor, "pbrMetallicRoughness.roughnessFactor", 0, 1);
+
+            // Dielectric reflectance at normal incidence: 0.04, or KHR_materials_specular's
+            // specularColorFactor * 0.04 (clamped to 1), times specularFactor.
+            dvec3 f0(0.04);
+            if (auto it = gm.extensions.find("KHR_materials_specular"); it != gm.extensions.end()) {
+                const std::string ext_path = path + ".extensions.KHR_materials_specular";
+                double s = check(factor(it->second, "specularFactor", 1.0, ext_path), "extensions.KHR_materials_specular.specularFactor", 0, 1);
+                dvec3 color(1.0);
+                if (it->second.IsObject() && it->second.Has("specularColorFactor")) {
+                    const tinygltf::Value& c = it->second.Get("specularColorFactor");
+                    if (!c.IsArray() || c.ArrayLen() != 3) fail(ext_path + ".specularColorFactor: expected 3 numbers");
+                    for (int k = 0; k < 3; ++k) {
+                        if (!c.Get(k).IsNumber()) fail(ext_path + ".specularColorFactor: expected 3 numbers");
+                        color[k] = check(c.Get(k).GetNumberAsDouble(), "extensions.KHR_materials_specular.specularColorFactor", 0, max_light_value);
+                    }
+                }
+                f0 = glm::min(f0 * color, dvec3(1.0)) * s;
+                if (it->second.IsObject() && it->second.Has("specularTexture")) textures = true;
+            }
+
+            Material m;
+            m.name = gm.name.empty() ? path : gm.name;
+            m.kd = base;
+            m.ka = base;
+            m.ks = glm::mix(f0, base, metallic);
+            // Blinn-Phong exponent with the same highlight width as GGX of this roughness
+            // (alpha = roughness^2, n = 2/alpha^2 - 2), kept in [1, 1000].
+            double r4 = roughness * roughness * roughness * roughness;
+            m.shininess = r4 > 0 ? std::clamp(2.0 / r4 - 2.0, 1.0, 1000.0) : 1000.0;
+
+            dvec3 emissive(0.0);
+            if (!gm.emissiveFactor.empty()) {
+                if (gm.emissiveFactor.size() != 3) fail(path + ".emissiveFactor: expected 3 numbers");
+                for (int c = 0; c < 3; ++c) emissive[c] = check(gm.emissiveFactor[size_t(c)], "emissiveFactor", 0, 1);
+            }
+            if (auto it = gm.extensions.find("KHR_materials_emissive_strength"); it != gm.extensions.end()) {
+                emissive *= check(factor(it->second, "emissiveStrength", 1.0, path + ".extensions.KHR_materials_emissive_strength"),
+                                  "extensions.KHR_materials_emissive_strength.emissiveStrength", 0, max_light_value);
+            }
+            m.ke = emissive;
+
+            if (pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 ||
+                gm.normalTexture.index >= 0 || gm.occlusionTexture.index >= 0 || gm.emissiveTexture.index >= 0) {
+                textures = true;
+            }
+            model_.materials.push_back(m);
+        }
+        textures_ = textures;
+    }
+    bool textures_ = false;
+
+    // --- lights ------------------------------------------------------------------------------
+
+    void check_lights() {
+        if (g_.lights.size() > model_io::max_lights) {
+            fail("extensions.KHR_lights_punctual.lights: at most " + std::to_string(model_io::max_lights) +
+                 " lights, got " + std::to_string(g_.lights.size()));
+        }
+        for (size_t i = 0; i < g_.lights.size(); ++i) {
+            const tinygltf::Light& gl = g_.lights[i];
+            const std::string path = "extensions.KHR_lights_punctual." + idx("lights", i);
+            Light light;
+            if (gl.type == "point") light.type = LightType::point;
+            else if (gl.type == "spot") light.type = LightType::spot;
+            else if (gl.type == "directional") light.type = LightType::directional;
+            else fail(path + ".type: unknown light type \"" + gl.type + "\"; glTF defines directional, point and spot");
+
+            dvec3 color(1.0);
+            if (!gl.color.empty()) {
+                if (gl.color.size() != 3) fail(path + ".color: expected 3 numbers, got " + std::to_string(gl.color.size()));
+                for (int c = 0; c < 3; ++c) {
+                    double v = gl.color[size_t(c)];
+                    if (!std::isfinite(v) || v < 0 || v > max_light_value) {
+                        fail(path + ".color: components must be in [0, 1e6], got " + num(v));
+                    }
+                    color[c] = v;
+                }
+            }
+            if (!std::isfinite(gl.intensity) || gl.intensity < 0 || gl.intensity > max_light_value) {
+                fail(path + ".intensity: must be in [0, 1e6], got " + num(gl.intensity));
+            }
+            light.ambient = dvec3(0.0);
+            light.diffuse = light.specular = color * gl.intensity * light_intensity_scale;
+
+            if (light.type != LightType::directional) {
+                // Inverse square, the spec's physical falloff; `range` adds its window.
+                light.attenuation = dvec3(0, 0, 1);
+                if (!std::isfinite(gl.range) || gl.range < 0 || gl.range > 1e6) {
+                    fail(path + ".range: must be > 0 (or absent), got " + num(gl.range));
+                }
+                light.range = gl.range;
+            }
+            if (light.type == LightType::spot) {
+                double inner = gl.spot.innerConeAngle, outer = gl.spot.outerConeAngle;
+                if (!std::isfinite(outer) || outer <= 0 || outer > pi / 2) {
+                    fail(path + ".spot.outerConeAngle: must be in (0, pi/2], got " + num(outer));
+                }
+                if (!std::isfinite(inner) || inner < 0 || inner >= outer) {
+                    fail(path + ".spot.innerConeAngle: must be in [0, outerConeAngle), got " + num(inner) +
+                         " with outerConeAngle " + num(outer));
+                }
+                light.spot_form = SpotForm::smooth;
+                light.inner_cone_deg = inner * 180.0 / pi;
+                light.outer_cone_deg = outer * 180.0 / pi;
+            }
+            gltf_lights_.push_back(light);
+        }
+    }
+
+    void place_light(const tinygltf::Node& node, const std::string& path, const dmat4& world) {
+        auto it = node.extensions.find("KHR_lights_punctual");
+        if (it == node.extensions.end()) return;
+        const std::string ext_path = path + ".extensions.KHR_lights_punctual";
+        if (!it->second.IsObject() || !it->second.Has("light") || !it->second.Get("light").IsNumber()) {
+            fail(ext_path + ": expected {\"light\": index}");
+        }
+        double index = it->second.Get("light").GetNumberAsDouble();
+        if (!(index >= 0) || index != std::floor(index) || index >= double(gltf_lights_.size())) {
+            fail(ext_path + ".light: light " + num(index) + " does not exist (the file defines " +
+                 std::to_string(gltf_lights_.size()) + ")");
+        }
+        Light light = gltf_lights_[size_t(index)];
+        light.position = dvec3(world * glm::dvec4(0, 0, 0, 1));
+        dvec3 dir = glm::dmat3(world) * dvec3(0, 0, -1);
+        double len = glm::length(dir);
+        if (!(len > 1e-12) || !std::isfinite(len)) {
+            model_.warnings.push_back(path + ": its transform is degenerate; its light is ignored");
+            return;
+        }
+        light.direction = dir / len;
+        if (model_.lights.size() >= model_io::max_lights) {
+            fail(path + ": the scene places more than " + std::to_string(model_io::max_lights) + " lights");
+        }
+        model_.lights.push_back(light);
+    }
+
+    // --- nodes -------------------------------------------------------------------------------
+
+    dmat4 local_matrix(const tinygltf::Node& node, const std::string& path) const {
+        auto finite = [&](const std::vector<double>& v, const char* field, size_t size) {
+            if (v.empty()) return false;
+            if (v.size() != size) {
+                fail(path + "." + field + ": expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
+            }
+            for (double x : v) {
+                if (!std::isfinite(x) || std::fabs(x) > model_io::max_coordinate) {
+                    fail(path + "." + field + ": every number must be finite, got " + num(x));
+                }
+            }
+            return true;
+        };
+        if (finite(node.matrix, "matrix", 16)) {
+            dmat4 m;
+            for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = node.matrix[size_t(i)];
+            if (std::fabs(m[0][3]) > 1e-9 || std::fabs(m[1][3]) > 1e-9 || std::fabs(m[2][3]) > 1e-9 ||
+                std::fabs(m[3][3] - 1) > 1e-9) {
+                fail(path + ".matrix: must be affine (elements 3, 7, 11, 15 are 0, 0, 0, 1)");
+            }
+            m[0][3] = m[1][3] = m[2][3] = 0;
+            m[3][3] = 1;
+            return m;
+        }
+        dmat4 m(1.0);
+        if (finite(node.translation, "translation", 3)) {
+            m = glm::translate(m, dvec3(node.translation[0], node.translation[1], node.translation[2]));
+        }
+        if (finite(node.rotation, "rotation", 4)) {
+            glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]); // w, x, y, z
+            double len = glm::length(q);
+            if (!(len > 1e-12)) fail(path + ".rotation: must be a unit quaternion, got length 0");
+            m = m * glm::mat4_cast(q / len);
+        }
+        if (finite(node.scale, "scale", 3)) m = glm::scale(m, dvec3(node.scale[0], node.scale[1], node.scale[2]));
+        return m;
+    }
+
+    // Depth first from the scene's roots, parents before children. A node reached twice means
+    // the hierarchy is not a tree (a cycle or two parents): an error, never a loop.
+    void walk_scene() {
+        if (!g_.skins.empty()) skins_ = true;
+        std::vector<int> roots;
+        if (!g_.scenes.empty()) {
+            size_t s = 0;
+            if (g_.defaultScene >= 0) {
+                if (size_t(g_.defaultScene) >= g_.scenes.size()) {
+                    fail("scene: scene " + std::to_string(g_.defaultScene) + " does not exist (the file has " +
+                         std::to_string(g_.scenes.size()) + ")");
+                }
+                s = size_t(g_.defaultScene);
+            }
+            roots = g_.scenes[s].nodes;
+            for (size_t i = 0; i < roots.size(); ++i) {
+                if (roots[i] < 0 || size_t(roots[i]) >= g_.nodes.size()) {
+                    fail(idx("scenes", s) + "." + idx("nodes", i) + ": node " + std::to_string(roots[i]) +
+                         " does not exist (the file has " + std::to_string(g_.nodes.size()) + ")");
+                }
+            }
+        } else {
+            // No scene: every node that is nobody's child.
+            std::vector<bool> child(g_.nodes.size(), false);
+            for (const auto& n : g_.nodes) {
+                for (int c : n.children) {
+                    if (c >= 0 && size_t(c) < child.size()) child[size_t(c)] = true;
+                }
+            }
+            for (size_t i = 0; i < g_.nodes.size(); ++i) {
+                if (!child[i]) roots.push_back(int(i));
+            }
+        }
+
+        std::vector<bool> visited(g_.nodes.size(), false);
+        struct Item {
+            int node;
+            dmat4 parent;
+        };
+        std::vector<Item> stack;
+        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, dmat4(1.0)});
+        size_t count = 0;
+        while (!stack.empty()) {
+            Item item = stack.back();
+            stack.pop_back();
+            const std::string path = idx("nodes", size_t(item.node));
+            if (visited[size_t(item.node)]) {
+                fail(path + ": is reached twice; the node hierarchy must be a tree (a node has one parent and "
+                            "is not its own ancestor)");
+            }
+            visited[size_t(item.node)] = true;
+            if (++count > max_nodes) fail("nodes: more than " + std::to_string(max_nodes) + " nodes");
+            const tinygltf::Node& node = g_.nodes[size_t(item.node)];
+            dmat4 world = item.parent * local_matrix(node, path);
+
+            if (node.mesh >= 0) add_mesh_objects(node, path, world);
+            if (node.camera >= 0) {
+                if (size_t(node.camera) >= g_.cameras.size()) {
+                    fail(path + ".camera: camera " + std::to_string(node.camera) + " does not exist (the file has " +
+                         std::to_string(g_.cameras.size()) + ")");
+                }
+                cameras_.push_back({node.camera, world});
+            }
+            place_light(node, path, world);
+
+            for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) {
+                if (*c < 0 || size_t(*c) >= g_.nodes.size()) {
+                    fail(path + ".children: node " + std::to_string(*c) + " does not exist (the file has " +
+                         std::to_string(g_.nodes.size()) + ")");
+                }
+                stack.push_back({*c, world});
+            }
+        }
+    }
+
+    void add_mesh_objects(const tinygltf::Node& node, const std::string& path, const dmat4& world) {
+        const std::vector<Primitive>& prims = mesh(node.mesh, path);
+        double det = glm::determinant(glm::dmat3(world));
+        if (!std::isfinite(det) || std::fabs(det) < 1e-30) {
+            model_.warnings.push_back(path + ": its transform is singular (a scale of 0); its mesh is not drawn");
+            return;
+        }
+        const std::string base = node.name.empty() ? path : node.name;
+        for (size_t p = 0; p < prims.size(); ++p) {
+            if (prims[p].mesh->face_count() == 0) continue; // only degenerate triangles
+            if (model_.objects.size() >= model_io::max_objects) {
+                fail(path + ": the model has more than " + std::to_string(model_io::max_objects) + " objects");
+            }
+            Object o;
+            o.name = prims.size() > 1 ? base + "#" + std::to_string(p) : base;
+            o.shape = MeshShape{prims[p].mesh,
+                                source_ + "#" + idx("meshes", size_t(node.mesh)) + "." + idx("primitives", p)};
+            o.transform = world;
+            o.material = prims[p].material;
+            // glTF: "When normals are not specified, client implementations MUST calculate flat
+            // normals."
+            o.normals = prims[p].has_normals ? NormalMode::automatic : NormalMode::face;
+            model_.objects.push_back(std::move(o));
+        }
+    }
+
+    // --- camera ------------------------------------------------------------------------------
+
+    void choose_camera() {
+        int wanted = -1;
+        const bool asked = options_.camera_index || options_.camera_name;
+        if (options_.camera_index) {
+            if (*options_.camera_index >= g_.cameras.size()) {
+                fail("cameras: camera " + std::to_string(*options_.camera_index) + " was asked for; the file has " +
+                     std::to_string(g_.cameras.size()));
+            }
+            wanted = int(*options_.camera_index);
+        } else if (options_.camera_name) {
+            std::string names;
+            for (size_t i = 0; i < g_.cameras.size(); ++i) {
+                if (g_.cameras[i].name == *options_.camera_name) {
+                    wanted = int(i);
+                    break;
+                }
+                names += (names.empty() ? "" : ", ") + ("\"" + g_.cameras[i].name + "\"");
+            }
+            if (wanted < 0) {
+                fail("cameras: no camera is named \"" + *options_.camera_name + "\"" +
+                     (names.empty() ? " (the file has none)" : " (the file has " + names + ")"));
+            }
+        }
+        if (wanted >= 0 && g_.cameras[size_t(wanted)].type != "perspective") {
+            fail(idx("cameras", size_t(wanted)) + ": type \"" + g_.cameras[size_t(wanted)].type +
+                 "\" is not supported; only perspective cameras");
+        }
+
+        bool skipped_ortho = false;
+        for (const CameraPlacement& c : cameras_) {
+            const tinygltf::Camera& cam = g_.cameras[size_t(c.camera)];
+            if (wanted >= 0 ? c.camera != wanted : cam.type != "perspective") {
+                skipped_ortho |= wanted < 0;
+                continue;
+            }
+            model_.camera = camera(cam, idx("cameras", size_t(c.camera)), c.world);
+            break;
+        }
+        if (asked && !model_.camera) fail(idx("cameras", size_t(wanted)) + ": no node of the scene places this camera");
+        if (skipped_ortho) model_.warnings.push_back("orthographic cameras are not supported and were skipped");
+    }
+
+    Camera camera(const tinygltf::Camera& cam, const std::string& path, const dmat4& world) const {
+        if (cam.type != "perspective") fail(path + ": type \"" + cam.type + "\" is not supported; only perspective");
+        const auto& p = cam.perspective;
+        if (!std::isfinite(p.yfov) || p.yfov <= 0 || p.yfov >= pi) {
+            fail(path + ".perspective.yfov: must be in (0, pi), got " + num(p.yfov));
+        }
+        if (!std::isfinite(p.znear) || p.znear <= 0) fail(path + ".perspective.znear: must be > 0, got " + num(p.znear));
+        if (!std::isfinite(p.zfar) || (p.zfar != 0 && p.zfar <= p.znear)) {
+            fail(path + ".perspective.zfar: must be > znear (or absent), got " + num(p.zfar));
+        }
+        Camera c;
+        c.eye = dvec3(world * glm::dvec4(0, 0, 0, 1));
+        dvec3 forward = glm::dmat3(world) * dvec3(0, 0, -1);
+        dvec3 up = glm::dmat3(world) * dvec3(0, 1, 0);
+        if (!(glm::length(forward) > 1e-12) || !(glm::length(glm::cross(forward, up)) > 1e-12)) {
+            fail(path + ": the node that places it has a degenerate transform");
+        }
+        forward = glm::normalize(forward);
+        dvec3 center = 0.5 * (model_.bounds_min + model_.bounds_max);
+        double distance = std::max(glm::length(center - c.eye), 1.0);
+        c.target = c.eye + forward * distance;
+        c.up = glm::normalize(up);
+        c.fov_y_deg = p.yfov * 180.0 / pi;
+        c.near_plane = p.znear;
+        if (p.zfar > 0) {
+            c.far_plane = p.zfar;
+        } else {
+            // Infinite projection: far enough to hold the whole model.
+            double reach = glm::length(center - c.eye) + 0.5 * glm::length(model_.bounds_max - model_.bounds_min);
+            c.far_plane = std::max(2.0 * reach, 1000.0 * c.near_plane);
+        }
+        return c;
+    }
+
+    void warnings() {
+        if (textures_) model_.warnings.push_back("textures are ignored (glint renders material factors only)");
+        if (morph_targets_) model_.warnings.push_back("morph targets are ignored (the base mesh is drawn)");
+        if (skins_) model_.warnings.push_back("skins are ignored (meshes are drawn in their bind pose)");
+        if (!g_.animations.empty()) model_.warnings.push_back("animations are ignored");
+    }
+};
+
+// tinygltf's messages end in newlines and may hold several lines: one line for ours.
+std::string one_line(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+    std::replace(s.begin(), s.end(), '\n', ';');
+    return s;
+}
+
+} // namespace
+
+Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& options) {
+    const std::string name = path.string();
+    Result<std::string> bytes = model_io::read_file(path, name);
+    if (!bytes) return bytes.error();
+    try {
+        std::string ext = path.extension().string();
+        for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+        const bool binary = ext == ".glb";
+        std::error_code ec;
+        fs::path folder = fs::canonical(path.parent_path().empty() ? fs::path(".") : path.parent_path(), ec);
+        if (ec) return input_error(name + ": cannot resolve the model's folder: " + ec.message());
+
+        FileGate gate = check_document(binary ? glb_json(*bytes) : *bytes, folder);
+        gate.bytes_read = bytes->size();
+
+        tinygltf::TinyGLTF loader;
+        loader.SetFsCallbacks({&gate_file_exists, &gate_expand_path, &gate_read_file, &gate_write_file, &gate});
+        loader.SetImageLoader(&ignore_image, nullptr);
+        tinygltf::Model gltf;
+        std::string err, warn;
+        bool ok = binary ? loader.LoadBinaryFromMemory(&gltf, &err, &warn,
+                                                       reinterpret_cast<const unsigned char*>(bytes->data()),
+                                                       unsigned(bytes->size()), folder.string())
+                         : loader.LoadASCIIFromString(&gltf, &err, &warn, bytes->data(), unsigned(bytes->size()),
+                                                      folder.string(), tinygltf::REQUIRE_VERSION);
+        if (!ok) {
+            return input_error(name + ": tinygltf cannot load the file: " +
+                               one_line(err.empty() ? "(no reason given)" : err));
+        }
+        Model model = Loader(gltf, options, path.generic_string()).run();
+        // tinygltf's warnings, except its notes about image files, which it may not open (the
+        // texture warning above covers them).
+        std::istringstream lines(warn);
+        for (std::string line; std::getline(lines, line);) {
+            if (line.empty() || line.find("image") != std::string::npos || line.find("File not found") != std::string::npos) {
+                continue;
+            }
+            model.warnings.push_back("tinygltf: " + line);
+        }
+        return model;
+    } catch (const GltfError& e) {
+        return input_error(name + e.where + ": " + e.what);
+    } catch (const std::bad_alloc&) {
+        return input_error(name + ": the model is too large to load");
+    } catch (const std::exception& e) {
+        // Not expected (every value is checked first), but a bad file must never crash a caller.
+        return input_error(name + ": cannot read the model: " + e.what());
+    }
+}
+
+} // namespace glint

@@ -1,0 +1,26 @@
+// A Scene around one model file, for `glint render model.gltf|.glb|.obj`.
+#pragma once
+
+#include "io/model.h"
+
+#include <glint/result.h>
+#include <glint/scene.h>
+
+#include <filesystem>
+
+namespace glint {
+
+// The model's objects, materials and lights, with glint's defaults for what a model file does not
+// say (documented in docs/scene-format.md, "Rendering a model file directly"):
+// - camera: the model's, else one framing the bounds: looking at the bounding sphere's centre
+//   from the front (+Z), above and to the right, along (1, 0.8, 2) normalized, fov_y 40, at the
+//   distance where the sphere fills the view, near/far around the sphere;
+// - lights: the model's; if it has none, a three-light rig of directional lights set in the
+//   camera's frame (key from the upper left in front, fill from the right, back light from
+//   behind above) and global ambient 0.1; with the model's own lights the ambient is 0.05 (the
+//   scene file's default);
+// - image 512x512, black background, Phong shading, the scene file's other render defaults.
+// An input error if the model has nothing to draw. `source` becomes Scene::source.
+Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& source);
+
+} // namespace glint

@@ -1,0 +1,54 @@
+// One self-contained HTML page per `glint diff` run: every comparison with its verdict, metrics,
+// the expected, actual and diff images, and a slider view (actual over expected, clipped at the
+// slider). Images are embedded as base64 PNG data: URIs; the page loads nothing else, so it can be
+// archived as one CI artefact and opened offline.
+//
+// Page contract (tests/html_report_browser_test.cpp relies on it):
+// - one <section class="comparison"> per entry, failures first (unreadable, mismatch, fail, warn,
+//   pass; then by name), with data-name and data-verdict attributes;
+// - in each section with images, <input type="range" class="slider"> (0-100, initial 50) sets the
+//   share of the width, from the left, where the actual image is shown over the expected one
+//   (CSS clip-path on img.over);
+// - opening the page with the fragment #selftest runs a page-side check that moves every slider
+//   and writes one line per section into <pre id="selftest">: name, verdict, and which image is
+//   visible at 30% of the width with the slider at 50 and at 10 ("over" then "under" when the
+//   slider works).
+#pragma once
+
+#include "metrics/diff_policy.h"
+#include "metrics/metrics.h"
+
+#include <glint/result.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+struct ReportEntry {
+    std::string name;          // what the comparison is called (a relative file name)
+    std::string expected_path; // as given, for display
+    std::string actual_path;
+    DiffCode code = DiffCode::pass;
+    std::string reason;             // the verdict's sentence, or the error
+    std::optional<Metrics> metrics; // absent when the pair could not be compared
+    // Encoded PNG files (png_bytes), empty when not available. diff_png is the bare heat map
+    // (same size as the images, so the three line up); the page draws its scale bar for scale_max.
+    std::vector<uint8_t> expected_png, actual_png, diff_png;
+    float scale_max = 0.0f;
+    int width = 0, height = 0;
+};
+
+// The whole page. `title` names the run (e.g. the two inputs).
+std::string html_report(std::vector<ReportEntry> entries, const std::string& title);
+
+// RFC 4648 base64 with padding.
+std::string base64(const uint8_t* data, size_t size);
+
+// Encodes an 8-bit image as PNG bytes (through a temporary file, because image_io offers only
+// file writers; the file is removed afterwards).
+Result<std::vector<uint8_t>> png_bytes(const Image8& image);
+
+} // namespace glint

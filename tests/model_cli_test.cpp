@@ -1,0 +1,175 @@
+// `glint render MODEL`: model files render directly, and every bad-input class exits with code 2,
+// a message that names the file and what is wrong, and no output file. The bad files are one edit
+// of a good generated file each, written into the build tree.
+#include "model_test_files.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sys/wait.h>
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int code = -1;
+    std::string out; // stdout and stderr together
+};
+
+CliRun run_cli(const std::string& args) {
+    std::string cmd = std::string(GLINT_CLI_PATH) + " " + args + " 2>&1";
+    CliRun r;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    int status = pclose(p);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    return r;
+}
+
+class ModelCli : public ::testing::Test {
+protected:
+    fs::path dir;
+    void SetUp() override {
+        dir = fs::path(GLINT_BINARY_DIR) / "test-output" /
+              (std::string("model-cli-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    // Renders the model file `name` with `bytes`, expecting exit 2, the file's name and every
+    // needle in the message, and no output.
+    void expect_rejected(const std::string& name, const std::string& bytes, std::initializer_list<std::string> needles) {
+        fs::path model = dir / name;
+        test::write_file(model, bytes);
+        fs::path out = dir / "out.png";
+        CliRun r = run_cli("render " + model.string() + " -o " + out.string() + " --size 32x32");
+        EXPECT_EQ(r.code, 2) << r.out;
+        EXPECT_NE(r.out.find("glint: " + model.string()), std::string::npos) << "message should name the file: " << r.out;
+        for (const std::string& n : needles) EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
+        EXPECT_FALSE(fs::exists(out)) << "no partial output";
+    }
+};
+
+test::GltfBuilder triangle() {
+    test::GltfBuilder b;
+    b.triangle();
+    return b;
+}
+
+TEST_F(ModelCli, RendersLightsSpotWithoutValidationMessages) {
+    fs::path out = dir / "spot.png";
+    CliRun r = run_cli("render " + test::source_path("tests/data/gltf/LightsSpot/LightsSpot.gltf") + " -o " +
+                       out.string() + " --size 64x64");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(r.out.find("validation message"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(out));
+}
+
+TEST_F(ModelCli, RendersAnObjWithTheDefaultRig) {
+    fs::path out = dir / "cube.png";
+    CliRun r = run_cli("render " + test::source_path("tests/data/obj/cube.obj") + " -o " + out.string() + " --size 64x64");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("3 lights"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(out));
+}
+
+TEST_F(ModelCli, RejectsBadJson) {
+    expect_rejected("bad.gltf", "{\n  \"asset\": {\"version\": \"2.0\"},\n  ]\n", {"bad.gltf:3:3: ", "invalid JSON"});
+}
+
+TEST_F(ModelCli, RejectsTraversalUri) {
+    test::GltfBuilder b = triangle();
+    b.doc["buffers"] = {{{"byteLength", 36}, {"uri", "../../etc/passwd"}}};
+    expect_rejected("traversal.gltf", b.gltf(), {"buffers[0].uri: leaves the model's folder", "../../etc/passwd"});
+}
+
+TEST_F(ModelCli, RejectsAbsoluteUri) {
+    test::GltfBuilder b = triangle();
+    b.doc["buffers"] = {{{"byteLength", 36}, {"uri", "/etc/passwd"}}};
+    expect_rejected("absolute.gltf", b.gltf(), {"buffers[0].uri: is an absolute path", "/etc/passwd"});
+}
+
+TEST_F(ModelCli, RejectsOutOfRangeIndex) {
+    test::GltfBuilder b;
+    int p = b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    int i = b.indices({0, 1, 7});
+    b.single_mesh({{"attributes", {{"POSITION", p}}}, {"indices", i}});
+    expect_rejected("index.gltf", b.gltf(),
+                    {"meshes[0].primitives[0].indices (accessors[1]): index 7 at position 2 is out of range; "
+                     "POSITION has 3 vertices"});
+}
+
+TEST_F(ModelCli, RejectsAccessorPastItsBuffer) {
+    test::GltfBuilder b = triangle();
+    b.doc["accessors"][0]["count"] = 4; // 4 VEC3 floats = 48 bytes in a 36-byte bufferView
+    expect_rejected("past.gltf", b.gltf(),
+                    {"meshes[0].primitives[0].attributes.POSITION (accessors[0]): reads past the end of its "
+                     "bufferView", "bufferViews[0] has 36"});
+}
+
+TEST_F(ModelCli, RejectsBufferViewPastItsBuffer) {
+    test::GltfBuilder b = triangle();
+    b.doc["bufferViews"][0]["byteOffset"] = 1000;
+    expect_rejected("view.gltf", b.gltf(), {"bufferViews[0]: byteOffset 1000 + byteLength 36 is past the end of buffers[0]"});
+}
+
+TEST_F(ModelCli, RejectsNanPositions) {
+    test::GltfBuilder b;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    int p = b.positions({0, 0, 0, 1, nan, 0, 0, 1, 0});
+    b.single_mesh({{"attributes", {{"POSITION", p}}}});
+    expect_rejected("nan.gltf", b.gltf(),
+                    {"meshes[0].primitives[0].attributes.POSITION (accessors[0]): vertex 1 has a non-finite"});
+}
+
+TEST_F(ModelCli, RejectsPointsMode) {
+    test::GltfBuilder b = triangle();
+    b.doc["meshes"][0]["primitives"][0]["mode"] = 0;
+    expect_rejected("points.gltf", b.gltf(),
+                    {"meshes[0].primitives[0]: mode POINTS is not supported; only triangles, strips and fans"});
+}
+
+TEST_F(ModelCli, RejectsUnknownLightType) {
+    test::GltfBuilder b = triangle();
+    b.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+    b.doc["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "area"}, {"intensity", 5}}}}}}};
+    expect_rejected("area.gltf", b.gltf(),
+                    {"extensions.KHR_lights_punctual.lights[0].type: unknown light type \"area\"", "point and spot"});
+}
+
+TEST_F(ModelCli, RejectsBadSpotCone) {
+    test::GltfBuilder b = triangle();
+    b.doc["extensions"] = {{"KHR_lights_punctual",
+                            {{"lights", {{{"type", "spot"}, {"spot", {{"innerConeAngle", 0.8}, {"outerConeAngle", 0.5}}}}}}}}};
+    expect_rejected("cone.gltf", b.gltf(), {"lights[0].spot.innerConeAngle: must be in [0, outerConeAngle)"});
+}
+
+TEST_F(ModelCli, RejectsTruncatedGlb) {
+    std::string glb = triangle().glb();
+    expect_rejected("short.glb", glb.substr(0, 40), {"short.glb: the header's length", "is more than the file's 40 bytes"});
+    expect_rejected("magic.glb", "not a glb file at all, just text", {"no 'glTF' magic"});
+}
+
+TEST_F(ModelCli, RejectsObjWithMissingVertex) {
+    expect_rejected("missing.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n",
+                    {"face 1: vertex index 4 does not exist; the file has 3 vertices"});
+}
+
+TEST_F(ModelCli, RejectsUnsupportedModelExtensionAsAScene) {
+    // Anything that is not .gltf/.glb/.obj is read as a scene file.
+    fs::path out = dir / "o.png";
+    CliRun r = run_cli("render " + (dir / "nope.gltf").string() + " -o " + out.string());
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("nope.gltf: cannot open the model file: no such file"), std::string::npos) << r.out;
+}
+
+} // namespace
+} // namespace glint

@@ -15,32 +15,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int code = -1;
-    std::string out; // stdout and stderr together
-};
-
-CliRun run_cli(const std::string& args) {
-    std::string cmd = std::string(GLINT_CLI_PATH) + " " + args + " 2>&1";
-    CliRun r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    return r;
-}
+using test::CliRun;
+using test::run_cli;
 
 class Cli : public ::testing::Test {
 protected:
     fs::path dir;
     void SetUp() override {
-        dir = fs::path(GLINT_BINARY_DIR) / "test-output" /
-              (std::string("cli-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
+        dir = test::fresh_test_dir("cli-");
     }
     fs::path write(const std::string& name, const std::string& text) {
         fs::path p = dir / name;
@@ -181,6 +163,102 @@ TEST_F(Cli, RejectsBadImageSize) {
 
 TEST_F(Cli, RejectsUnknownShape) {
     expect_rejected(R"({"objects": [{"shape": {"type": "blob"}}]})", {"objects[0].shape.type", "blob"});
+}
+
+
+TEST_F(Cli, ReferenceMissingExitsFourAndWritesNothing) {
+    fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
+    fs::path golden = dir / "golden.png";
+    CliRun r = run_cli("render " + scene.string() + " --reference " + golden.string());
+    EXPECT_EQ(r.code, 4) << r.out;
+    EXPECT_NE(r.out.find("--update-reference"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(golden));
+}
+
+TEST_F(Cli, UpdateReferenceWritesTheGoldenThenPasses) {
+    fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
+    fs::path golden = dir / "golden.png";
+    CliRun w = run_cli("render " + scene.string() + " --reference " + golden.string() + " --update-reference");
+    ASSERT_EQ(w.code, 0) << w.out;
+    ASSERT_TRUE(fs::exists(golden));
+    CliRun again = run_cli("render " + scene.string() + " --reference " + golden.string());
+    EXPECT_EQ(again.code, 0) << again.out;
+    EXPECT_NE(again.out.find("PASS"), std::string::npos) << again.out;
+    // A different shading mode differs from the golden: fail (2) beyond --fail, pass when the
+    // tolerance covers it.
+    CliRun differs = run_cli("render " + scene.string() + " --reference " + golden.string() + " --shading flat");
+    EXPECT_EQ(differs.code, 2) << differs.out;
+    CliRun tolerant = run_cli("render " + scene.string() + " --reference " + golden.string() +
+                              " --shading flat --fail 1 --hard-fail 1");
+    EXPECT_EQ(tolerant.code, 0) << tolerant.out;
+    CliRun warned = run_cli("render " + scene.string() + " --reference " + golden.string() +
+                            " --shading flat --fail 1 --warn 0.001");
+    EXPECT_EQ(warned.code, 1) << warned.out;
+}
+
+TEST_F(Cli, UpdateReferenceIsRefusedWhenCiIsSet) {
+    fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
+    fs::path golden = dir / "golden.png";
+    CliRun r = test::run_command("CI=true " + std::string(GLINT_CLI_PATH) + " render " + scene.string() +
+                                 " --reference " + golden.string() + " --update-reference 2>&1");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("CI"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(golden));
+}
+
+TEST_F(Cli, QualityAutoSaysWhatItChoseAndWhy) {
+    fs::path out = dir / "auto.png";
+    CliRun r = run_cli("render " + test::source_path("scenes/lecture/specular_highlight.json") + " -o " + out.string() +
+                       " --size 96x96 --quality auto --tolerance 2");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("quality auto: chose"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("tolerance 2.000/255"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(out));
+}
+
+TEST_F(Cli, ErrorFlagReportsTheErrorAgainstTheTruth) {
+    fs::path out = dir / "e.png";
+    CliRun r = run_cli("render " + test::source_path("scenes/lecture/sphere_shading.json") + " -o " + out.string() +
+                       " --size 64x64 --shading flat --error");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("error vs ground truth"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("PSNR"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, TruthWritesTheGroundTruth) {
+    fs::path out = dir / "t.png";
+    CliRun r = run_cli("truth " + test::source_path("scenes/lecture/tube_light.json") + " -o " + out.string() +
+                       " --size 48x48");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_TRUE(fs::exists(out));
+    EXPECT_NE(r.out.find("not converged"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, SweepWritesCsvAndCharts) {
+    CliRun r = run_cli("sweep " + test::source_path("scenes/lecture/tube_light.json") + " --out " + (dir / "sw").string() +
+                       " --size 48x48 --levels 4,8 --samples 1,4 --shadings gouraud,phong --frames 1 -q");
+    ASSERT_EQ(r.code, 0) << r.out;
+    for (const char* f : {"sweep.csv", "sweep.svg", "sweep.png"}) EXPECT_TRUE(fs::exists(dir / "sw" / f)) << f;
+    std::ifstream csv(dir / "sw" / "sweep.csv");
+    std::string line;
+    int rows = -1;
+    while (std::getline(csv, line)) ++rows;
+    EXPECT_EQ(rows, 2 * 2 * 2); // shadings x levels x samples
+}
+
+TEST_F(Cli, GalleryRendersAContactSheet) {
+    fs::path spec = write("g.json", R"({"columns": 2, "cell": [48, 48], "entries": [
+        {"scene": "a.json", "label": "one"}, {"scene": "a.json", "label": "two", "shading": "flat"}]})");
+    write("a.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
+    fs::path out = dir / "sheet.png";
+    CliRun r = run_cli("gallery " + spec.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_TRUE(fs::exists(out));
+    CliRun bad = run_cli("gallery " + write("bad.json", R"({"entries": [{"scene": "../x.json"}]})").string() +
+                         " --out " + (dir / "no.png").string());
+    EXPECT_EQ(bad.code, 2) << bad.out;
+    EXPECT_NE(bad.out.find("entries[0].scene"), std::string::npos) << bad.out;
+    EXPECT_FALSE(fs::exists(dir / "no.png"));
 }
 
 } // namespace

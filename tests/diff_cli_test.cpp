@@ -23,23 +23,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int code = -1;
-    std::string out; // stdout (and stderr unless split)
-};
-
-CliRun run_cli(const std::string& args, bool with_stderr = true) {
-    std::string cmd = std::string(GLINT_CLI_PATH) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
-    CliRun r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    return r;
-}
+using test::CliRun;
+using test::run_cli;
 
 // A 10x10 RGB gradient (alpha 1), values exact multiples of 1/255.
 ImageF base_image(int w = 10, int h = 10) {
@@ -68,10 +53,7 @@ class DiffCli : public ::testing::Test {
 protected:
     fs::path dir;
     void SetUp() override {
-        dir = fs::path(GLINT_BINARY_DIR) / "test-output" /
-              (std::string("diff-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
+        dir = test::fresh_test_dir("diff-");
     }
     std::string png(const std::string& name, const ImageF& image) {
         fs::path p = dir / name;

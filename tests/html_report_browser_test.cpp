@@ -21,22 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ProcessRun {
-    int code = -1;
-    std::string out;
-};
-
-ProcessRun run(const std::string& cmd) {
-    ProcessRun r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    const int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    return r;
-}
+using ProcessRun = test::CliRun;
+ProcessRun run(const std::string& cmd) { return test::run_command(cmd); }
 
 ImageF gradient(int w, int h) {
     ImageF image(w, h);

@@ -17,32 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int code = -1;
-    std::string out; // stdout and stderr together
-};
-
-CliRun run_cli(const std::string& args) {
-    std::string cmd = std::string(GLINT_CLI_PATH) + " " + args + " 2>&1";
-    CliRun r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    int status = pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    return r;
-}
+using test::CliRun;
+using test::run_cli;
 
 class ModelCli : public ::testing::Test {
 protected:
     fs::path dir;
     void SetUp() override {
-        dir = fs::path(GLINT_BINARY_DIR) / "test-output" /
-              (std::string("model-cli-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
+        dir = test::fresh_test_dir("model-cli-");
     }
     // Renders the model file `name` with `bytes`, expecting exit 2, the file's name and every
     // needle in the message, and no output.

@@ -5,10 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <sys/wait.h>
 
 namespace glint::test {
 
@@ -41,5 +45,38 @@ inline std::unique_ptr<Renderer> make_renderer() {
 }
 
 inline std::string source_path(const std::string& relative) { return std::string(GLINT_SOURCE_DIR) + "/" + relative; }
+
+// Runs a shell command and returns its exit code (128 when it did not exit normally) and what it
+// printed on stdout.
+struct CliRun {
+    int code = -1;
+    std::string out;
+};
+inline CliRun run_command(const std::string& cmd) {
+    CliRun r;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    int status = pclose(p);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    return r;
+}
+
+// Runs the glint CLI with `args` (a shell-quoted string): stdout with stderr, or stdout alone.
+// The child inherits GLINT_VALIDATION=1 (validation_env.cpp).
+inline CliRun run_cli(const std::string& args, bool with_stderr = true) {
+    return run_command(std::string(GLINT_CLI_PATH) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null"));
+}
+
+// An empty folder under <build>/test-output named after `prefix` and the running test.
+inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
+    std::filesystem::path dir = std::filesystem::path(GLINT_BINARY_DIR) / "test-output" /
+                                (prefix + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
 
 } // namespace glint::test

@@ -4,6 +4,7 @@
 // report/.
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/diff_flags.h"
 
 #include "io/image_io.h"
 #include "metrics/diff_policy.h"
@@ -31,14 +32,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<OptionSpec> kSpecs = {
-    {"--fail", "", "T", "per-channel absolute difference (0-1 scale) a pixel may have (default 1e-6; 0: exact)"},
-    {"--fail-percent", "", "P", "percent of compared pixels allowed over --fail (default 0)"},
-    {"--hard-fail", "", "H", "fail if any pixel exceeds H, whatever the allowances (default off)"},
-    {"--allow-failures", "", "N", "number of pixels allowed over --fail (default 0; the larger allowance wins)"},
-    {"--warn", "", "T", "warn tier threshold (turns the tier on; default: the --fail threshold)"},
-    {"--warn-percent", "", "P", "percent of compared pixels allowed over --warn (turns the tier on; default 0)"},
-    {"--hard-warn", "", "H", "warn if any pixel exceeds H (turns the tier on)"},
+const std::vector<OptionSpec> kOwnSpecs = {
     {"--metric", "", "", "print mean/max/RMSE/PSNR/SSIM per channel and the worst pixel"},
     {"--json", "", "", "print the results as JSON on stdout (and nothing else there)"},
     {"--junit", "", "FILE", "write a JUnit XML report, one testcase per comparison"},
@@ -49,6 +43,12 @@ const std::vector<OptionSpec> kSpecs = {
     {"--html", "", "REPORT.html", "write one self-contained HTML page with every comparison"},
     {"--threads", "", "N", "worker threads (default: all cores; results do not depend on it)"},
 };
+
+const std::vector<OptionSpec> kSpecs = [] {
+    std::vector<OptionSpec> all = diff_policy_specs();
+    all.insert(all.end(), kOwnSpecs.begin(), kOwnSpecs.end());
+    return all;
+}();
 
 const char* kExitCodes =
     "exit codes (the highest of all comparisons wins):\n"
@@ -416,39 +416,12 @@ Result<std::vector<Rect>> take_ignores(std::vector<std::string>& argv) {
     return rects;
 }
 
-Status parse_tier(const Args& args, const char* prefix, DiffTier& tier) {
-    const std::string p = prefix;
-    constexpr double big = 1e30;
-    if (auto v = args.get("--" + p)) {
-        auto d = parse_double(*v, "--" + p, 0.0, big);
-        if (!d) return d.error();
-        tier.threshold = *d;
-    }
-    if (auto v = args.get("--" + p + "-percent")) {
-        auto d = parse_double(*v, "--" + p + "-percent", 0.0, 100.0);
-        if (!d) return d.error();
-        tier.percent = *d;
-    }
-    if (auto v = args.get("--hard-" + p)) {
-        auto d = parse_double(*v, "--hard-" + p, 0.0, big);
-        if (!d) return d.error();
-        tier.hard = *d;
-    }
-    return Ok{};
-}
-
 Result<Options> parse_options(const Args& args, std::vector<Rect> ignores) {
     Options o;
     o.ignore = std::move(ignores);
-    if (Status s = parse_tier(args, "fail", o.policy.fail); !s) return s.error();
-    if (auto v = args.get("--allow-failures")) {
-        auto n = parse_int(*v, "--allow-failures", 0, std::numeric_limits<long>::max());
-        if (!n) return n.error();
-        o.policy.fail.allowed_pixels = uint64_t(*n);
-    }
-    o.policy.warn_enabled = args.has("--warn") || args.has("--warn-percent") || args.has("--hard-warn");
-    o.policy.warn.threshold = o.policy.fail.threshold;
-    if (Status s = parse_tier(args, "warn", o.policy.warn); !s) return s.error();
+    auto policy = parse_diff_policy(args);
+    if (!policy) return policy.error();
+    o.policy = *policy;
     o.metric = args.has("--metric");
     o.json = args.has("--json");
     auto path = [&](const char* flag) -> std::optional<fs::path> {

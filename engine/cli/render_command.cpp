@@ -1,137 +1,95 @@
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/diff_flags.h"
+#include "cli/scene_flags.h"
 
+#include "accuracy/auto_quality.h"
+#include "accuracy/sweep.h"
 #include "io/image_io.h"
-#include "io/model.h"
-#include "io/model_scene.h"
-#include "io/scene_defaults.h"
-#include "io/scene_json.h"
+#include "metrics/diff_policy.h"
+#include "truth/ground_truth.h"
 
 #include <glint/renderer.h>
 
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 namespace glint::cli {
 
 namespace {
 
-const std::vector<OptionSpec> kSpecs = {
+const std::vector<OptionSpec> kOwnSpecs = {
     {"--output", "-o", "OUT.png", "PNG to write (8-bit RGBA, linear unless --srgb)"},
     {"--float", "", "OUT.pfm", "also write a float image (PFM, linear, clamped to [0,1])"},
-    {"--shading", "", "MODE", "flat | gouraud | phong"},
-    {"--specular", "", "MODEL", "phong ((R.V)^n) | blinn ((N.H)^n, as OpenGL)"},
-    {"--viewer", "", "VIEWER", "local | infinite"},
-    {"--two-sided", "", "", "light back faces with the flipped normal"},
-    {"--flat-convention", "", "RULE", "centroid (light each polygon at its centroid) | provoking (GL_FLAT)"},
-    {"--no-gouraud-specular", "", "", "Gouraud without the specular term (the lecture's textbook variant)"},
-    {"--size", "", "WxH", "image size, e.g. 1024x768"},
-    {"--msaa", "", "N", "1 or 4 samples per pixel"},
-    {"--area-samples", "", "N", "point samples per area light (overrides the scene)"},
-    {"--srgb", "", "", "encode the PNG as sRGB (colours are linear otherwise, like OpenGL)"},
-    {"--compat", "", "MODE", "gl: reproduce OpenGL fixed-function (Blinn, GL defaults, clamped vertex colours)"},
+    {"--quality", "", "MODE", "auto: the cheapest shading/tessellation/area samples under --tolerance"},
+    {"--tolerance", "", "E", "with --quality auto: mean abs error vs the ground truth, 1/255 units (default 1)"},
+    {"--error", "", "", "also report the error against the ground truth (renders it on the CPU)"},
+    {"--reference", "", "GOLDEN.png", "compare the PNG with a golden image; exit codes as glint diff"},
+    {"--update-reference", "", "", "write the golden when it is missing or differs (never when CI is set)"},
     {"--device", "", "NAME|INDEX", "Vulkan device (default: lavapipe, the CPU device; see glint info)"},
     {"--no-pipeline-cache", "", "", "do not read or write the on-disk VkPipelineCache"},
     {"--quiet", "-q", "", "print nothing on success"},
 };
 
-template <class E>
-Result<E> parse_enum(const std::string& flag, const std::string& value,
-                     std::initializer_list<std::pair<const char*, E>> choices) {
-    std::string names;
-    for (const auto& [name, e] : choices) {
-        if (value == name) return e;
-        names += names.empty() ? name : std::string(" | ") + name;
-    }
-    return input_error(flag + ": expected " + names + ", got '" + value + "'");
-}
-
-const char* shading_name(Shading s) {
-    return s == Shading::flat ? "flat" : s == Shading::gouraud ? "gouraud" : "phong";
-}
-
-// Flags override the scene file (which was loaded with the --compat defaults).
-Status apply_flags(const Args& args, Scene& scene) {
-    RenderSettings& r = scene.render;
-    if (auto v = args.get("--shading")) {
-        auto e = parse_enum<Shading>("--shading", *v, {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}});
-        if (!e) return e.error();
-        r.shading = *e;
-    }
-    if (auto v = args.get("--specular")) {
-        auto e = parse_enum<SpecularModel>("--specular", *v, {{"phong", SpecularModel::phong}, {"blinn", SpecularModel::blinn}});
-        if (!e) return e.error();
-        r.specular = *e;
-    }
-    if (auto v = args.get("--viewer")) {
-        auto e = parse_enum<Viewer>("--viewer", *v, {{"local", Viewer::local}, {"infinite", Viewer::infinite}});
-        if (!e) return e.error();
-        r.viewer = *e;
-    }
-    if (auto v = args.get("--flat-convention")) {
-        auto e = parse_enum<FlatConvention>("--flat-convention", *v,
-                                            {{"centroid", FlatConvention::centroid}, {"provoking", FlatConvention::provoking}});
-        if (!e) return e.error();
-        r.flat_convention = *e;
-    }
-    if (args.has("--two-sided")) r.two_sided = true;
-    if (args.has("--no-gouraud-specular")) r.gouraud_specular = false;
-    if (args.has("--srgb")) r.srgb = true;
-    if (auto v = args.get("--size")) {
-        auto x = v->find('x');
-        if (x == std::string::npos) return input_error("--size: expected WxH such as 512x512, got '" + *v + "'");
-        auto w = parse_int(v->substr(0, x), "--size width", 1, 16384);
-        if (!w) return w.error();
-        auto h = parse_int(v->substr(x + 1), "--size height", 1, 16384);
-        if (!h) return h.error();
-        r.width = int(*w);
-        r.height = int(*h);
-    }
-    if (auto v = args.get("--msaa")) {
-        auto n = parse_int(*v, "--msaa", 1, 4);
-        if (!n) return n.error();
-        if (*n != 1 && *n != 4) return input_error("--msaa: expected 1 or 4, got '" + *v + "'");
-        r.msaa = int(*n);
-    }
-    if (auto v = args.get("--area-samples")) {
-        auto n = parse_int(*v, "--area-samples", 1, 4096);
-        if (!n) return n.error();
-        r.area_samples = int(*n);
-    }
-    return Ok{};
-}
-
-bool is_model_file(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return e == ".gltf" || e == ".glb" || e == ".obj";
-}
-
-// A model file rendered directly: scene_from_model's defaults, then --compat's render defaults
-// (a model file has no render section to keep).
-// The model's warnings (features it ignored) go to stderr unless `quiet`.
-Result<Scene> load_model_scene(const std::filesystem::path& path, Compat compat, bool quiet) {
-    auto model = load_model(path);
-    if (!model) return model.error();
-    for (const std::string& w : model->warnings) {
-        if (!quiet) std::fprintf(stderr, "glint: %s: warning: %s\n", path.string().c_str(), w.c_str());
-    }
-    auto scene = scene_from_model(*model, path);
-    if (!scene) return scene;
-    SceneDefaults d = scene_defaults(compat);
-    RenderSettings& r = scene->render;
-    r.viewer = d.viewer;
-    r.specular = d.specular;
-    r.flat_convention = d.flat_convention;
-    r.clamp_vertex_colors = d.clamp_vertex_colors;
-    return scene;
-}
+const std::vector<OptionSpec> kSpecs = concat(concat(kOwnSpecs, scene_flag_specs()), diff_policy_specs());
 
 Status check_extension(const std::string& flag, const std::filesystem::path& p, const char* ext) {
     std::string e = p.extension().string();
     for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (e != ext) return input_error(flag + " " + p.string() + ": expected a " + ext + " file name");
     return Ok{};
+}
+
+bool env_on(const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v && std::string(v) != "0" && std::string(v) != "false";
+}
+
+// The --reference step: exit codes as glint diff (0 pass, 1 warn, 2 fail, 3 mismatch, 4 missing
+// or unreadable golden).
+int compare_with_reference(const Image8& image, const std::filesystem::path& golden, const DiffPolicy& policy,
+                           bool update, bool quiet) {
+    bool ci = env_on("CI");
+    if (update && ci) {
+        std::fprintf(stderr, "glint: --update-reference refused: CI is set, and a CI run must never write goldens\n");
+        return int(DiffCode::fail);
+    }
+    auto write_golden = [&](const char* what) {
+        if (Status s = write_png(golden, image, 9); !s) return report(s.error());
+        if (!quiet) std::printf("%s reference %s\n", what, golden.string().c_str());
+        return 0;
+    };
+    if (!std::filesystem::exists(golden)) {
+        if (update) return write_golden("wrote new");
+        std::fprintf(stderr, "glint: %s: the reference does not exist (look at the render, then add "
+                             "--update-reference to write it)\n", golden.string().c_str());
+        return int(DiffCode::unreadable);
+    }
+    auto expected = read_image(golden);
+    if (!expected) {
+        std::fprintf(stderr, "glint: %s\n", expected.error().message.c_str());
+        return int(DiffCode::unreadable);
+    }
+    ImageF actual = to_imagef(image);
+    if (expected->width != actual.width || expected->height != actual.height) {
+        if (update) return write_golden("replaced");
+        std::fprintf(stderr, "glint: %s is %dx%d, the render is %dx%d\n", golden.string().c_str(), expected->width,
+                     expected->height, actual.width, actual.height);
+        return int(DiffCode::mismatch);
+    }
+    MetricOptions mo;
+    mo.count_thresholds = policy.count_thresholds();
+    mo.ssim = false;
+    Metrics m = compute_metrics(*expected, actual, mo);
+    DiffVerdict v = evaluate(policy, m);
+    if (v.code != DiffCode::pass && update) return write_golden("updated");
+    if (!quiet || v.code != DiffCode::pass)
+        std::fprintf(v.code == DiffCode::pass ? stdout : stderr, "%s: %s against %s: max %.2f/255 at %d,%d%s%s\n",
+                     diff_code_name(v.code), "render", golden.string().c_str(), m.overall.max_abs * 255, m.overall.x,
+                     m.overall.y, v.reason.empty() ? "" : "; ", v.reason.c_str());
+    return int(v.code);
 }
 
 } // namespace
@@ -145,7 +103,10 @@ int run_render(const std::vector<std::string>& argv) {
                                "Renders SCENE (a glint scene .json, or a model file: .gltf, .glb, .obj) offscreen "
                                "with Vulkan and writes a PNG and/or a float image. A model file gets a camera framing "
                                "it and, if it has no lights, a default light rig (docs/scene-format.md). Options "
-                               "override the scene file. Output files are written whole or not at all.",
+                               "override the scene file. Output files are written whole or not at all.\n\n"
+                               "Exit codes: 0 done, 2 bad usage or input, 1 other failures; with --reference, the "
+                               "comparison's: 0 pass, 1 warning, 2 failure, 3 size mismatch, 4 missing or unreadable "
+                               "reference (as glint diff).",
                                kSpecs).c_str(), stdout);
         return 0;
     }
@@ -153,20 +114,33 @@ int run_render(const std::vector<std::string>& argv) {
         return report(input_error("glint render: expected exactly one scene file (see glint render --help)"));
     auto png = args.get("--output");
     auto pfm = args.get("--float");
-    if (!png && !pfm) return report(input_error("glint render: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
+    auto reference = args.get("--reference");
+    if (!png && !pfm && !reference)
+        return report(input_error("glint render: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
     if (png) if (Status s = check_extension("-o", *png, ".png"); !s) return report(s.error());
     if (pfm) if (Status s = check_extension("--float", *pfm, ".pfm"); !s) return report(s.error());
-
-    LoadOptions load;
-    if (auto v = args.get("--compat")) {
-        auto e = parse_enum<Compat>("--compat", *v, {{"gl", Compat::gl}, {"none", Compat::none}});
-        if (!e) return report(e.error());
-        load.compat = *e;
+    if (reference) if (Status s = check_extension("--reference", *reference, ".png"); !s) return report(s.error());
+    if (args.has("--update-reference") && !reference)
+        return report(input_error("glint render: --update-reference needs --reference GOLDEN.png"));
+    auto policy = parse_diff_policy(args);
+    if (!policy) return report(policy.error());
+    bool quiet = args.has("--quiet");
+    bool auto_quality = false;
+    AutoQualityOptions aq;
+    if (auto v = args.get("--quality")) {
+        if (*v != "auto" && *v != "scene")
+            return report(input_error("--quality: expected auto | scene, got '" + *v + "'"));
+        auto_quality = *v == "auto";
     }
-    const std::filesystem::path input = args.positional[0];
-    auto scene = is_model_file(input) ? load_model_scene(input, load.compat, args.has("--quiet")) : load_scene(input, load);
+    if (auto v = args.get("--tolerance")) {
+        if (!auto_quality) return report(input_error("--tolerance goes with --quality auto"));
+        auto e = parse_double(*v, "--tolerance", 1e-3, 255.0);
+        if (!e) return report(e.error());
+        aq.tolerance = *e;
+    }
+
+    auto scene = load_scene_with_flags(args.positional[0], args, quiet);
     if (!scene) return report(scene.error());
-    if (Status s = apply_flags(args, *scene); !s) return report(s.error());
 
     RendererOptions options;
     options.device.device = args.get("--device").value_or("");
@@ -174,26 +148,53 @@ int run_render(const std::vector<std::string>& argv) {
     auto renderer = Renderer::create(options);
     if (!renderer) return report(renderer.error());
     Renderer& r = **renderer;
+    auto finish = [&](int code) { return check_validation(r.validation_messages(), code); };
 
-    int code = 0;
-    if (png) {
+    if (auto_quality) {
+        auto choice = choose_quality(r, *scene, aq);
+        if (!choice) return finish(report(choice.error()));
+        if (!quiet) std::printf("quality auto: %s\n", choice->reason.c_str());
+        *scene = apply_configuration(*scene, choice->config);
+    }
+
+    // Render everything first, then write: a failure leaves no output at all.
+    std::optional<Image8> image8;
+    std::optional<ImageF> imagef;
+    FrameStats stats;
+    if (png || reference) {
         auto image = r.render(*scene);
-        if (!image) return check_validation(r.validation_messages(), report(image.error()));
-        if (Status s = write_png(*png, *image); !s) return check_validation(r.validation_messages(), report(s.error()));
+        if (!image) return finish(report(image.error()));
+        image8 = std::move(image.value());
+        stats = r.stats();
     }
-    if (pfm) {
+    if (pfm || args.has("--error")) {
         auto image = r.render_float(*scene);
-        if (!image) return check_validation(r.validation_messages(), report(image.error()));
-        if (Status s = write_pfm(*pfm, *image); !s) return check_validation(r.validation_messages(), report(s.error()));
+        if (!image) return finish(report(image.error()));
+        imagef = std::move(image.value());
+        if (!png && !reference) stats = r.stats();
     }
-    if (!args.has("--quiet")) {
-        const FrameStats& st = r.stats();
-        std::printf("%s: %dx%d %s on %s, %u triangles, %u lights, prepare %.1f ms, draw %.1f ms -> %s%s%s\n",
+    if (png) if (Status s = write_png(*png, *image8); !s) return finish(report(s.error()));
+    if (pfm) if (Status s = write_pfm(*pfm, *imagef); !s) return finish(report(s.error()));
+    if (!quiet) {
+        std::printf("%s: %dx%d %s on %s, %u triangles, %u lights, prepare %.1f ms, draw %.1f ms%s%s%s%s\n",
                     args.positional[0].c_str(), scene->render.width, scene->render.height,
-                    shading_name(scene->render.shading), r.device().name.c_str(), st.triangles, st.lights,
-                    st.prepare_ms, st.draw_ms, png ? png->c_str() : "", png && pfm ? ", " : "", pfm ? pfm->c_str() : "");
+                    shading_name(scene->render.shading), r.device().name.c_str(), stats.triangles, stats.lights,
+                    stats.prepare_ms, stats.draw_ms, png || pfm ? " -> " : "", png ? png->c_str() : "",
+                    png && pfm ? ", " : "", pfm ? pfm->c_str() : "");
     }
-    return check_validation(r.validation_messages(), code);
+    if (args.has("--error")) {
+        Scene truth_scene = *scene;
+        truth_scene.render.msaa = 1;
+        GroundTruth truth = render_ground_truth(truth_scene);
+        ErrorSummary e = error_against_truth(*imagef, truth);
+        std::printf("error vs ground truth (%.0f ms on the CPU): mean %.3f/255, max %.1f/255, PSNR %.1f dB, SSIM %.5f "
+                    "(RGB, silhouette pixels excluded%s)\n",
+                    truth.stats.ms, e.mean, e.max, e.psnr, e.ssim,
+                    scene->render.msaa == 4 ? "; rendered with 4x MSAA, the truth samples pixel centres" : "");
+    }
+    int code = 0;
+    if (reference) code = compare_with_reference(*image8, *reference, *policy, args.has("--update-reference"), quiet);
+    return finish(code);
 }
 
 } // namespace glint::cli

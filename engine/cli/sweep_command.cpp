@@ -1,9 +1,9 @@
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/scene_flags.h"
 
 #include "accuracy/sweep.h"
 #include "io/image_io.h"
-#include "io/scene_json.h"
 #include "report/chart.h"
 
 #include <glint/renderer.h>
@@ -17,17 +17,18 @@ namespace glint::cli {
 
 namespace {
 
-const std::vector<OptionSpec> kSpecs = {
+const std::vector<OptionSpec> kOwnSpecs = {
     {"--out", "-o", "DIR", "folder for sweep.csv, sweep.svg and sweep.png (created)"},
     {"--shadings", "", "LIST", "comma-separated, default flat,gouraud,phong"},
     {"--levels", "", "LIST", "tessellation levels, default 4,8,16,32,64 (sphere: 2L x L)"},
     {"--samples", "", "LIST", "area-light samples, default 1,2,4,8,16,32"},
     {"--frames", "", "K", "timed warm frames per configuration (median), default 5"},
-    {"--size", "", "WxH", "image size (default: the scene's)"},
     {"--title", "", "TEXT", "chart title (default: the scene file)"},
     {"--device", "", "NAME|INDEX", "Vulkan device (default: lavapipe)"},
     {"--quiet", "-q", "", "no progress bar or summary"},
 };
+
+const std::vector<OptionSpec> kSpecs = concat(kOwnSpecs, scene_flag_specs());
 
 Result<std::vector<int>> int_list(const std::string& flag, const std::string& text, long lo, long hi) {
     std::vector<int> out;
@@ -100,17 +101,8 @@ int run_sweep(const std::vector<std::string>& argv) {
         if (!n) return report(n.error());
         options.frames = int(*n);
     }
-    auto scene = load_scene(args.positional[0]);
+    auto scene = load_scene_with_flags(args.positional[0], args, args.has("--quiet"));
     if (!scene) return report(scene.error());
-    if (auto v = args.get("--size")) {
-        auto x = v->find('x');
-        auto w = parse_int(v->substr(0, x), "--size width", 1, 16384);
-        auto h = x == std::string::npos ? w : parse_int(v->substr(x + 1), "--size height", 1, 16384);
-        if (!w || !h || x == std::string::npos)
-            return report(input_error("--size: expected WxH such as 512x512, got '" + *v + "'"));
-        scene->render.width = int(*w);
-        scene->render.height = int(*h);
-    }
     RendererOptions ro;
     ro.device.device = args.get("--device").value_or("");
     auto renderer = Renderer::create(ro);

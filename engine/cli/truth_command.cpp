@@ -1,8 +1,8 @@
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/scene_flags.h"
 
 #include "io/image_io.h"
-#include "io/scene_json.h"
 #include "truth/ground_truth.h"
 
 #include <cstdio>
@@ -11,16 +11,16 @@ namespace glint::cli {
 
 namespace {
 
-const std::vector<OptionSpec> kSpecs = {
+const std::vector<OptionSpec> kOwnSpecs = {
     {"--output", "-o", "OUT.png", "PNG to write (8-bit, linear unless --srgb)"},
     {"--float", "", "OUT.pfm", "also write the float image (PFM, linear)"},
-    {"--size", "", "WxH", "image size (default: the scene's)"},
-    {"--srgb", "", "", "encode the PNG as sRGB"},
-    {"--compat", "", "MODE", "gl: load the scene with OpenGL's defaults (as glint render --compat gl)"},
     {"--tolerance", "", "E", "convergence of area-light integrals per channel (default 1e-6)"},
     {"--threads", "", "N", "worker threads (default: all cores)"},
     {"--quiet", "-q", "", "print nothing on success"},
 };
+
+// The scene flags apply as in glint render (the shading mode does not matter to the truth).
+const std::vector<OptionSpec> kSpecs = concat(kOwnSpecs, scene_flag_specs());
 
 } // namespace
 
@@ -42,23 +42,8 @@ int run_truth(const std::vector<std::string>& argv) {
     auto png = args.get("--output");
     auto pfm = args.get("--float");
     if (!png && !pfm) return report(input_error("glint truth: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
-    LoadOptions load;
-    if (auto v = args.get("--compat")) {
-        if (*v != "gl" && *v != "none") return report(input_error("--compat: expected gl | none, got '" + *v + "'"));
-        load.compat = *v == "gl" ? Compat::gl : Compat::none;
-    }
-    auto scene = load_scene(args.positional[0], load);
+    auto scene = load_scene_with_flags(args.positional[0], args, args.has("--quiet"));
     if (!scene) return report(scene.error());
-    if (auto v = args.get("--size")) {
-        auto x = v->find('x');
-        if (x == std::string::npos) return report(input_error("--size: expected WxH such as 512x512, got '" + *v + "'"));
-        auto w = parse_int(v->substr(0, x), "--size width", 1, 16384);
-        if (!w) return report(w.error());
-        auto h = parse_int(v->substr(x + 1), "--size height", 1, 16384);
-        if (!h) return report(h.error());
-        scene->render.width = int(*w);
-        scene->render.height = int(*h);
-    }
     TruthOptions options;
     if (auto v = args.get("--tolerance")) {
         auto e = parse_double(*v, "--tolerance", 1e-12, 1.0);
@@ -72,7 +57,7 @@ int run_truth(const std::vector<std::string>& argv) {
     }
     GroundTruth truth = render_ground_truth(*scene, options);
     if (png) {
-        if (Status s = write_png(*png, to_image8(truth.image, args.has("--srgb") || scene->render.srgb)); !s)
+        if (Status s = write_png(*png, to_image8(truth.image, scene->render.srgb)); !s)
             return report(s.error());
     }
     if (pfm) {

@@ -1,7 +1,7 @@
 #include "io/gallery_spec.h"
 
 #include "io/json_reader.h"
-#include "io/scene_json.h"
+#include "io/scene_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,7 +65,7 @@ Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
 }
 
 Result<Scene> load_gallery_scene(const GallerySpec& spec, const GalleryEntry& entry) {
-    auto scene = load_scene(entry.scene);
+    auto scene = load_scene_file(entry.scene);
     if (!scene) return scene.error();
     Scene& s = *scene;
     if (entry.shading) s.render.shading = *entry.shading;

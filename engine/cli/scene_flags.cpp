@@ -1,0 +1,113 @@
+#include "cli/scene_flags.h"
+
+#include "io/scene_file.h"
+
+#include <cstdio>
+
+namespace glint::cli {
+
+namespace {
+
+template <class E>
+Result<E> parse_enum(const std::string& flag, const std::string& value,
+                     std::initializer_list<std::pair<const char*, E>> choices) {
+    std::string names;
+    for (const auto& [name, e] : choices) {
+        if (value == name) return e;
+        names += names.empty() ? name : std::string(" | ") + name;
+    }
+    return input_error(flag + ": expected " + names + ", got '" + value + "'");
+}
+
+template <class E>
+Status set_enum(const Args& args, const std::string& flag, E& target,
+                std::initializer_list<std::pair<const char*, E>> choices) {
+    if (auto v = args.get(flag)) {
+        auto e = parse_enum<E>(flag, *v, choices);
+        if (!e) return e.error();
+        target = *e;
+    }
+    return Ok{};
+}
+
+Status apply_flags(const Args& args, Scene& scene) {
+    RenderSettings& r = scene.render;
+    if (Status s = set_enum<Shading>(args, "--shading", r.shading,
+                                     {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}});
+        !s)
+        return s;
+    if (Status s = set_enum<SpecularModel>(args, "--specular", r.specular,
+                                           {{"phong", SpecularModel::phong}, {"blinn", SpecularModel::blinn}});
+        !s)
+        return s;
+    if (Status s = set_enum<Viewer>(args, "--viewer", r.viewer, {{"local", Viewer::local}, {"infinite", Viewer::infinite}}); !s)
+        return s;
+    if (Status s = set_enum<FlatConvention>(args, "--flat-convention", r.flat_convention,
+                                            {{"centroid", FlatConvention::centroid}, {"provoking", FlatConvention::provoking}});
+        !s)
+        return s;
+    if (args.has("--two-sided")) r.two_sided = true;
+    if (args.has("--no-gouraud-specular")) r.gouraud_specular = false;
+    if (args.has("--srgb")) r.srgb = true;
+    if (auto v = args.get("--size")) {
+        auto x = v->find('x');
+        if (x == std::string::npos) return input_error("--size: expected WxH such as 512x512, got '" + *v + "'");
+        auto w = parse_int(v->substr(0, x), "--size width", 1, 16384);
+        if (!w) return w.error();
+        auto h = parse_int(v->substr(x + 1), "--size height", 1, 16384);
+        if (!h) return h.error();
+        r.width = int(*w);
+        r.height = int(*h);
+    }
+    if (auto v = args.get("--msaa")) {
+        auto n = parse_int(*v, "--msaa", 1, 4);
+        if (!n) return n.error();
+        if (*n != 1 && *n != 4) return input_error("--msaa: expected 1 or 4, got '" + *v + "'");
+        r.msaa = int(*n);
+    }
+    if (auto v = args.get("--area-samples")) {
+        auto n = parse_int(*v, "--area-samples", 1, 4096);
+        if (!n) return n.error();
+        r.area_samples = int(*n);
+    }
+    return Ok{};
+}
+
+} // namespace
+
+const std::vector<OptionSpec>& scene_flag_specs() {
+    static const std::vector<OptionSpec> specs = {
+        {"--shading", "", "MODE", "flat | gouraud | phong"},
+        {"--specular", "", "MODEL", "phong ((R.V)^n) | blinn ((N.H)^n, as OpenGL)"},
+        {"--viewer", "", "VIEWER", "local | infinite"},
+        {"--two-sided", "", "", "light back faces with the flipped normal"},
+        {"--flat-convention", "", "RULE", "centroid (light each polygon at its centroid) | provoking (GL_FLAT)"},
+        {"--no-gouraud-specular", "", "", "Gouraud without the specular term (the lecture's textbook variant)"},
+        {"--size", "", "WxH", "image size, e.g. 1024x768"},
+        {"--msaa", "", "N", "1 or 4 samples per pixel"},
+        {"--area-samples", "", "N", "point samples per area light (overrides the scene)"},
+        {"--srgb", "", "", "encode the PNG as sRGB (colours are linear otherwise, like OpenGL)"},
+        {"--compat", "", "MODE", "gl: reproduce OpenGL fixed-function (Blinn, GL defaults, clamped vertex colours)"},
+    };
+    return specs;
+}
+
+std::vector<OptionSpec> concat(std::vector<OptionSpec> a, const std::vector<OptionSpec>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet) {
+    LoadOptions load;
+    if (Status s = set_enum<Compat>(args, "--compat", load.compat, {{"gl", Compat::gl}, {"none", Compat::none}}); !s)
+        return s.error();
+    std::vector<std::string> warnings;
+    auto scene = load_scene_file(path, load, &warnings);
+    if (!scene) return scene;
+    if (!quiet)
+        for (const std::string& w : warnings) std::fprintf(stderr, "glint: %s: warning: %s\n", path.c_str(), w.c_str());
+    if (Status s = apply_flags(args, *scene); !s) return s.error();
+    return scene;
+}
+
+} // namespace glint::cli

@@ -1,0 +1,23 @@
+// The flags that pick and adjust a scene, shared by render, truth and sweep: --compat, --size,
+// --shading, --specular, --viewer, --two-sided, --flat-convention, --no-gouraud-specular, --msaa,
+// --area-samples, --srgb. Flags override the file, which is loaded with the --compat defaults.
+#pragma once
+
+#include "cli/args.h"
+
+#include <glint/scene.h>
+
+#include <vector>
+
+namespace glint::cli {
+
+const std::vector<OptionSpec>& scene_flag_specs();
+
+// Loads SCENE (a .json scene or a .gltf/.glb/.obj model), prints a model's warnings to stderr
+// unless `quiet`, and applies the flags.
+Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet);
+
+// `a` followed by `b`.
+std::vector<OptionSpec> concat(std::vector<OptionSpec> a, const std::vector<OptionSpec>& b);
+
+} // namespace glint::cli

@@ -1,0 +1,35 @@
+#include "io/scene_file.h"
+
+#include "io/model.h"
+#include "io/model_scene.h"
+#include "io/scene_defaults.h"
+
+#include <cctype>
+
+namespace glint {
+
+bool is_model_file(const std::filesystem::path& p) {
+    std::string e = p.extension().string();
+    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e == ".gltf" || e == ".glb" || e == ".obj";
+}
+
+Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptions& options,
+                              std::vector<std::string>* warnings) {
+    if (!is_model_file(path)) return load_scene(path, options);
+    auto model = load_model(path);
+    if (!model) return model.error();
+    if (warnings) warnings->insert(warnings->end(), model->warnings.begin(), model->warnings.end());
+    auto scene = scene_from_model(*model, path);
+    if (!scene) return scene;
+    // A model file has no render section to keep: the compat mode's render defaults apply.
+    SceneDefaults d = scene_defaults(options.compat);
+    RenderSettings& r = scene->render;
+    r.viewer = d.viewer;
+    r.specular = d.specular;
+    r.flat_convention = d.flat_convention;
+    r.clamp_vertex_colors = d.clamp_vertex_colors;
+    return scene;
+}
+
+} // namespace glint

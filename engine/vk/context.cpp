@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <dlfcn.h>
 
 namespace glint::vk {
 
@@ -195,6 +196,17 @@ Result<uint32_t> choose(std::vector<DeviceInfo>& infos, const std::string& wante
 
 } // namespace
 
+// Under AddressSanitizer, keep the Vulkan driver and layer mapped until exit: the loader unloads
+// them at vkDestroyInstance, and LeakSanitizer then cannot name the module of their one-time
+// global allocations (it prints "<unknown module>"), so they could be neither told apart from
+// glint's own leaks nor suppressed by name (tests/lsan.supp). A no-op in other builds.
+void pin_driver_modules_for_sanitizers() {
+#if defined(__SANITIZE_ADDRESS__)
+    for (const char* name : {"libvulkan_lvp.so", "libVkLayer_khronos_validation.so"})
+        dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+#endif
+}
+
 uint32_t unexpected_validation_messages() { return g_messages.load() - g_acknowledged.load(); }
 void acknowledge_validation_messages(uint32_t count) { g_acknowledged.fetch_add(count); }
 
@@ -278,6 +290,7 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
     VkResult r = vkCreateDevice(ctx->physical, &di, nullptr, &ctx->device);
     if (r != VK_SUCCESS) return runtime_error("cannot create a Vulkan device on " + ctx->info.name + ": " + result_name(r));
     vkGetDeviceQueue(ctx->device, ctx->queue_family, 0, &ctx->queue);
+    pin_driver_modules_for_sanitizers();
 
     VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

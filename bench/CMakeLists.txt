@@ -34,3 +34,9 @@ add_executable(glint_diff_bench diff_bench.cpp)
 target_include_directories(glint_diff_bench PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(glint_diff_bench PRIVATE glint benchmark::benchmark)
 glint_warnings(glint_diff_bench)
+
+# Frame time against lights, triangles and pixels, with log-log charts (docs/benchmarks.md).
+add_executable(glint_scaling scaling.cpp)
+target_include_directories(glint_scaling PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(glint_scaling PRIVATE glint)
+glint_warnings(glint_scaling)

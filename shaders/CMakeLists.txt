@@ -9,4 +9,5 @@ glint_add_shaders(TARGET glint_shaders
   INCLUDES
     ${CMAKE_CURRENT_SOURCE_DIR}/glint_shared.h
     ${CMAKE_CURRENT_SOURCE_DIR}/lighting.glsl
-    ${CMAKE_CURRENT_SOURCE_DIR}/shade_scene.glsl)
+    ${CMAKE_CURRENT_SOURCE_DIR}/shade_scene.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/mesh_vertex.glsl)

@@ -4,10 +4,7 @@
 // interpolated across the polygon. With two-sided lighting the back colour uses -N (as GL does).
 #include "shade_scene.glsl"
 
-layout(location = 0) in vec3 in_position;
-layout(location = 1) in vec3 in_normal;
-layout(location = 2) in vec3 in_tint;
-layout(location = 3) in uint in_material;
+#include "mesh_vertex.glsl"
 
 layout(location = 0) out vec3 out_front;
 layout(location = 1) out vec3 out_back;

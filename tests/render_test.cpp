@@ -93,16 +93,23 @@ std::vector<uint8_t> silhouette_mask(const PipelineReference& ref) {
     return mask;
 }
 
-TEST(Render, PhongSphereMatchesReferenceAtInterpolatedPositionAndNormal) {
+// Renders `s` on the GPU and with the CPU twin; compares away from silhouettes.
+Comparison gpu_against_twin(const Scene& s, const char* what) {
     auto r = test::make_renderer();
-    ASSERT_TRUE(r);
-    Scene s = sphere_scene(Shading::phong);
+    if (!r) return {};
     auto gpu = r->render_float(s);
-    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    EXPECT_TRUE(gpu.ok()) << (gpu.ok() ? "" : gpu.error().message);
+    if (!gpu) return {};
     WorldMesh w = build_world(s);
     PipelineReference ref = render_pipeline_reference(s, w);
     Comparison c = compare(*gpu, ref, silhouette_mask(ref));
-    std::printf("  phong: %zu pixels, max %.2e, mean %.2e\n", c.pixels, c.max_error, c.mean_error);
+    std::printf("  %s: %zu pixels, max %.2e, mean %.2e\n", what, c.pixels, c.max_error, c.mean_error);
+    EXPECT_EQ(r->validation_messages(), 0u);
+    return c;
+}
+
+TEST(Render, PhongSphereMatchesReferenceAtInterpolatedPositionAndNormal) {
+    Comparison c = gpu_against_twin(sphere_scene(Shading::phong), "phong");
     EXPECT_GT(c.pixels, 10000u);
     // Float interpolation and float lighting against double. Measured here: max 5.7e-6, mean
     // 7.7e-8. The bounds leave room for other CPUs' vector widths and for a pixel whose
@@ -110,19 +117,10 @@ TEST(Render, PhongSphereMatchesReferenceAtInterpolatedPositionAndNormal) {
     // below one 8-bit step (1/255 = 3.9e-3).
     EXPECT_LT(c.mean_error, 1e-6);
     EXPECT_LT(c.max_error, 1e-4);
-    EXPECT_EQ(r->validation_messages(), 0u);
 }
 
 TEST(Render, GouraudMatchesReferenceAtVertices) {
-    auto r = test::make_renderer();
-    ASSERT_TRUE(r);
-    Scene s = sphere_scene(Shading::gouraud);
-    auto gpu = r->render_float(s);
-    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-    WorldMesh w = build_world(s);
-    PipelineReference ref = render_pipeline_reference(s, w);
-    Comparison c = compare(*gpu, ref, silhouette_mask(ref));
-    std::printf("  gouraud: %zu pixels, max %.2e, mean %.2e\n", c.pixels, c.max_error, c.mean_error);
+    Comparison c = gpu_against_twin(sphere_scene(Shading::gouraud), "gouraud");
     EXPECT_GT(c.pixels, 10000u);
     // Vertex colours agree to ~1e-6; interpolation weights in float add ~1e-6 more (measured:
     // max 2.2e-6, mean 9e-8).

@@ -136,9 +136,11 @@ std::string chart_svg(const Chart& c) {
         s << "<circle cx=\"" << lx << "\" cy=\"" << ly << "\" r=\"5\" fill=\"" << hex(kPalette[i % 7]) << "\"/>\n";
         s << "<text x=\"" << lx + 12 << "\" y=\"" << ly + 4 << "\">" << escape(c.series[i]) << "</text>\n";
     }
-    s << "<line x1=\"" << lx - 8 << "\" y1=\"" << ly << "\" x2=\"" << lx + 8 << "\" y2=\"" << ly
-      << "\" stroke=\"#222\" stroke-dasharray=\"5,3\"/>\n";
-    s << "<text x=\"" << lx + 12 << "\" y=\"" << ly + 4 << "\">" << escape(c.highlight_name) << "</text>\n";
+    if (!c.highlight_name.empty()) {
+        s << "<line x1=\"" << lx - 8 << "\" y1=\"" << ly << "\" x2=\"" << lx + 8 << "\" y2=\"" << ly
+          << "\" stroke=\"#222\" stroke-dasharray=\"5,3\"/>\n";
+        s << "<text x=\"" << lx + 12 << "\" y=\"" << ly + 4 << "\">" << escape(c.highlight_name) << "</text>\n";
+    }
     s << "</svg>\n";
     return s.str();
 }
@@ -181,8 +183,10 @@ Image8 chart_png(const Chart& c) {
         canvas::disc(img, lx, ly, 5, kPalette[i % 7]);
         canvas::text(img, lx + 12, ly - 3, c.series[i], text);
     }
-    canvas::line(img, lx - 8, ly, lx + 8, ly, {34, 34, 34}, 2);
-    canvas::text(img, lx + 12, ly - 3, c.highlight_name, text);
+    if (!c.highlight_name.empty()) {
+        canvas::line(img, lx - 8, ly, lx + 8, ly, {34, 34, 34}, 2);
+        canvas::text(img, lx + 12, ly - 3, c.highlight_name, text);
+    }
     return img;
 }
 

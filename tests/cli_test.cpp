@@ -178,7 +178,10 @@ TEST_F(Cli, ReferenceMissingExitsFourAndWritesNothing) {
 TEST_F(Cli, UpdateReferenceWritesTheGoldenThenPasses) {
     fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
     fs::path golden = dir / "golden.png";
-    CliRun w = run_cli("render " + scene.string() + " --reference " + golden.string() + " --update-reference");
+    // CI runs this suite with CI=true, under which --update-reference is refused (tested below);
+    // the child here stands for a developer's run.
+    CliRun w = test::run_command("env -u CI " + std::string(GLINT_CLI_PATH) + " render " + scene.string() +
+                                 " --reference " + golden.string() + " --update-reference 2>&1");
     ASSERT_EQ(w.code, 0) << w.out;
     ASSERT_TRUE(fs::exists(golden));
     CliRun again = run_cli("render " + scene.string() + " --reference " + golden.string());

@@ -47,6 +47,7 @@ int run_gallery(const std::vector<std::string>& argv) {
     }
     RendererOptions options;
     options.device.device = args.get("--device").value_or("");
+    options.device.only_default_driver = true;
     auto renderer = Renderer::create(options);
     if (!renderer) return report(renderer.error());
     std::vector<SheetCell> cells;

@@ -144,6 +144,7 @@ int run_render(const std::vector<std::string>& argv) {
 
     RendererOptions options;
     options.device.device = args.get("--device").value_or("");
+    options.device.only_default_driver = true;
     options.pipeline_cache = !args.has("--no-pipeline-cache");
     auto renderer = Renderer::create(options);
     if (!renderer) return report(renderer.error());

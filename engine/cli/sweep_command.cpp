@@ -105,6 +105,7 @@ int run_sweep(const std::vector<std::string>& argv) {
     if (!scene) return report(scene.error());
     RendererOptions ro;
     ro.device.device = args.get("--device").value_or("");
+    ro.device.only_default_driver = true;
     auto renderer = Renderer::create(ro);
     if (!renderer) return report(renderer.error());
     bool quiet = args.has("--quiet");

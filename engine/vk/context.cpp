@@ -237,7 +237,21 @@ Result<std::vector<DeviceInfo>> list_devices(const DeviceOptions& options) {
     return infos;
 }
 
+// Where Debian (and most distributions) install lavapipe's manifest.
+const char* lavapipe_manifest() {
+    for (const char* p : {"/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", "/usr/share/vulkan/icd.d/lvp_icd.aarch64.json",
+                          "/usr/share/vulkan/icd.d/lvp_icd.i686.json", "/etc/vulkan/icd.d/lvp_icd.x86_64.json"})
+        if (FILE* f = std::fopen(p, "r")) {
+            std::fclose(f);
+            return p;
+        }
+    return nullptr;
+}
+
 Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
+    if (options.only_default_driver && options.device.empty() && !std::getenv("VK_DRIVER_FILES") &&
+        !std::getenv("VK_ICD_FILENAMES"))
+        if (const char* manifest = lavapipe_manifest()) setenv("VK_DRIVER_FILES", manifest, 0);
     auto ctx = std::make_unique<Context>();
     ctx->validation = options.validation || env_flag("GLINT_VALIDATION");
     auto instance = make_instance(ctx->validation);

@@ -18,6 +18,11 @@ struct DeviceOptions {
     // Enables VK_LAYER_KHRONOS_validation and counts its messages (tests fail on any). When false,
     // the environment variable GLINT_VALIDATION=1 still turns it on.
     bool validation = false;
+    // With `device` empty: load only Mesa's lavapipe driver manifest (when it is installed and
+    // neither VK_DRIVER_FILES nor VK_ICD_FILENAMES is set), since the default choice is the CPU
+    // device anyway. Saves the loader from opening every installed GPU driver at start-up. It
+    // sets VK_DRIVER_FILES for this process, so it is off unless asked for (the CLI asks).
+    bool only_default_driver = false;
 };
 
 struct DeviceInfo {

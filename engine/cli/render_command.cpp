@@ -12,6 +12,7 @@
 #include <glint/renderer.h>
 
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -146,9 +147,13 @@ int run_render(const std::vector<std::string>& argv) {
     options.device.device = args.get("--device").value_or("");
     options.device.only_default_driver = true;
     options.pipeline_cache = !args.has("--no-pipeline-cache");
+    using Clock = std::chrono::steady_clock;
+    auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+    auto t_create = Clock::now();
     auto renderer = Renderer::create(options);
     if (!renderer) return report(renderer.error());
     Renderer& r = **renderer;
+    double create_ms = ms_since(t_create);
     auto finish = [&](int code) { return check_validation(r.validation_messages(), code); };
 
     if (auto_quality) {
@@ -174,14 +179,19 @@ int run_render(const std::vector<std::string>& argv) {
         imagef = std::move(image.value());
         if (!png && !reference) stats = r.stats();
     }
+    auto t_write = Clock::now();
     if (png) if (Status s = write_png(*png, *image8); !s) return finish(report(s.error()));
     if (pfm) if (Status s = write_pfm(*pfm, *imagef); !s) return finish(report(s.error()));
+    double write_ms = ms_since(t_write);
     if (!quiet) {
-        std::printf("%s: %dx%d %s on %s, %u triangles, %u lights, prepare %.1f ms, draw %.1f ms%s%s%s%s\n",
+        // Where a process's time goes: device creation, scene upload + pipeline, the frame
+        // (including lavapipe's shader JIT on a pipeline's first draw), encoding and writing.
+        std::printf("%s: %dx%d %s on %s, %u triangles, %u lights; device %.1f ms, prepare %.1f ms, draw %.1f ms, "
+                    "write %.1f ms%s%s%s%s\n",
                     args.positional[0].c_str(), scene->render.width, scene->render.height,
                     shading_name(scene->render.shading), r.device().name.c_str(), stats.triangles, stats.lights,
-                    stats.prepare_ms, stats.draw_ms, png || pfm ? " -> " : "", png ? png->c_str() : "",
-                    png && pfm ? ", " : "", pfm ? pfm->c_str() : "");
+                    create_ms, stats.prepare_ms, stats.draw_ms, write_ms, png || pfm ? " -> " : "",
+                    png ? png->c_str() : "", png && pfm ? ", " : "", pfm ? pfm->c_str() : "");
     }
     if (args.has("--error")) {
         Scene truth_scene = *scene;

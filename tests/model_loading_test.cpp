@@ -363,7 +363,7 @@ TEST(ModelLoading, RejectsABufferBehindASymbolicLinkOutOfTheFolder) {
     fs::create_directories(root / "model");
     std::error_code ec;
     fs::create_directory_symlink(root / "outside", root / "model" / "link", ec);
-    if (ec) GTEST_SKIP() << "cannot create a symbolic link: " << ec.message();
+    ASSERT_FALSE(ec) << "cannot create a symbolic link: " << ec.message();
     test::GltfBuilder b;
     b.triangle();
     b.doc["buffers"] = {{{"byteLength", 36}, {"uri", "link/x.bin"}}};

@@ -969,7 +969,7 @@ TEST(SceneJson, RejectsMeshPathLeavingThroughASymbolicLink) {
     std::ofstream(root / "outside" / "x.gltf") << "{}";
     std::error_code ec;
     fs::create_directory_symlink(root / "outside", root / "scene" / "link", ec);
-    if (ec) GTEST_SKIP() << "cannot create a symbolic link: " << ec.message();
+    ASSERT_FALSE(ec) << "cannot create a symbolic link: " << ec.message();
     Result<Scene> s = parse_scene(mesh_object("link/x.gltf"), "t.json", root / "scene");
     ASSERT_FALSE(s.ok());
     EXPECT_TRUE(Contains(s.error().message, "objects[0].mesh: resolves outside the scene's folder through a symbolic link"));

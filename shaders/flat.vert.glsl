@@ -1,9 +1,10 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Flat shading: one colour per polygon. Every vertex of a polygon carries the same lighting point
-// and normal (the polygon's centroid and face normal, or with the provoking convention the GL
-// provoking vertex's position and normal), so the colour is the same on all of them and the
-// `flat` output hands the fragment stage exactly one evaluation per polygon.
+// Flat shading: one colour per polygon, evaluated once. The polygon's vertices carry its lighting
+// point and normal (centroid and face normal, or with the provoking convention the GL provoking
+// vertex's position and normal); only the vertex marked `lit`, the provoking (first) vertex of
+// every triangle of the polygon, evaluates the model, and the `flat` outputs hand that one
+// evaluation to all of the polygon's fragments. The other vertices' outputs are never read.
 #include "shade_scene.glsl"
 
 layout(location = 0) in vec3 in_position;
@@ -11,13 +12,18 @@ layout(location = 1) in vec3 in_normal;   // the polygon's lighting normal
 layout(location = 2) in vec3 in_tint;
 layout(location = 3) in uint in_material;
 layout(location = 4) in vec3 in_light_point; // where the polygon is lit
+layout(location = 5) in uint in_lit;         // 1 on the polygon's provoking vertex
 
 layout(location = 0) flat out vec3 out_front;
 layout(location = 1) flat out vec3 out_back;
 
 void main() {
-    GlintMaterial m = glint_material(in_material, in_tint);
-    out_front = glint_shade(m, in_light_point, in_normal);
-    out_back = TWO_SIDED ? glint_shade(m, in_light_point, -in_normal) : out_front;
+    out_front = vec3(0.0);
+    out_back = vec3(0.0);
+    if (in_lit != 0u) {
+        GlintMaterial m = glint_material(in_material, in_tint);
+        out_front = glint_shade(m, in_light_point, in_normal);
+        out_back = TWO_SIDED ? glint_shade(m, in_light_point, -in_normal) : out_front;
+    }
     gl_Position = frame.view_proj * vec4(in_position, 1.0);
 }

@@ -70,30 +70,40 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
     d.triangle_count = uint32_t(w.triangle_count());
 
     if (scene.render.shading == Shading::flat) {
-        bool provoking = scene.render.flat_convention == FlatConvention::provoking;
-        d.flat_vertices.reserve(w.triangles.size());
-        for (size_t t = 0; t < w.triangle_count(); ++t) {
-            uint32_t f = w.triangle_faces[t];
-            // Centroid convention: the polygon's centroid, face normal and mean tint. Provoking:
-            // GL_FLAT on GL_TRIANGLES, i.e. the triangle's last vertex with its own normal.
-            uint32_t pv = w.triangles[3 * t + 2];
-            dvec3 point = provoking ? w.positions[pv] : w.face_centroids[f];
-            dvec3 normal = provoking ? w.normals[pv] : w.face_normals[f];
-            dvec3 tint = w.tints[pv];
-            if (!provoking) {
-                tint = dvec3(0.0);
-                uint32_t n = w.face_offsets[f + 1] - w.face_offsets[f];
-                for (uint32_t i = w.face_offsets[f]; i < w.face_offsets[f + 1]; ++i) tint += w.tints[w.face_indices[i]];
-                tint /= double(n);
+        auto vertex = [&](uint32_t v, dvec3 normal, dvec3 tint, uint32_t material, dvec3 point, bool lit) {
+            gpu::FlatVertex fv{};
+            put3(fv.position, w.positions[v]);
+            put3(fv.normal, normal);
+            put3(fv.tint, tint);
+            fv.material = material;
+            put3(fv.light_point, point);
+            fv.lit = lit ? 1u : 0u;
+            d.flat_vertices.push_back(fv);
+        };
+        if (scene.render.flat_convention == FlatConvention::provoking) {
+            // GL_FLAT on GL_TRIANGLES: each triangle is lit at its last vertex with that vertex's
+            // own normal. The triangle is rotated (v2, v0, v1), which keeps its winding, so that
+            // vertex is Vulkan's provoking (first) one.
+            for (size_t t = 0; t < w.triangle_count(); ++t) {
+                uint32_t f = w.triangle_faces[t], base = uint32_t(d.flat_vertices.size());
+                uint32_t v0 = w.triangles[3 * t], v1 = w.triangles[3 * t + 1], pv = w.triangles[3 * t + 2];
+                for (uint32_t v : {pv, v0, v1})
+                    vertex(v, w.normals[pv], w.tints[pv], w.face_materials[f], w.positions[pv], v == pv);
+                d.flat_indices.insert(d.flat_indices.end(), {base, base + 1, base + 2});
             }
-            for (int k = 0; k < 3; ++k) {
-                gpu::FlatVertex v{};
-                put3(v.position, w.positions[w.triangles[3 * t + k]]);
-                put3(v.normal, normal);
-                put3(v.tint, tint);
-                v.material = w.face_materials[f];
-                put3(v.light_point, point);
-                d.flat_vertices.push_back(v);
+        } else {
+            // The lecture's rule: the polygon's centroid, face normal and mean tint, evaluated once
+            // at corner 0, which starts every triangle of the polygon's fan (world.cpp).
+            for (size_t f = 0; f < w.face_count(); ++f) {
+                uint32_t first = w.face_offsets[f], n = w.face_offsets[f + 1] - first;
+                if (n < 3) continue;
+                dvec3 tint(0.0);
+                for (uint32_t i = 0; i < n; ++i) tint += w.tints[w.face_indices[first + i]];
+                tint /= double(n);
+                uint32_t base = uint32_t(d.flat_vertices.size());
+                for (uint32_t i = 0; i < n; ++i)
+                    vertex(w.face_indices[first + i], w.face_normals[f], tint, w.face_materials[f], w.face_centroids[f], i == 0);
+                for (uint32_t i = 1; i + 1 < n; ++i) d.flat_indices.insert(d.flat_indices.end(), {base, base + i, base + i + 1});
             }
         }
     } else {

@@ -17,7 +17,8 @@ struct FrameData {
     Shading shading = Shading::phong;
     std::vector<gpu::Vertex> vertices;          // gouraud / phong
     std::vector<uint32_t> indices;              // gouraud / phong
-    std::vector<gpu::FlatVertex> flat_vertices; // flat: three per triangle
+    std::vector<gpu::FlatVertex> flat_vertices; // flat: each polygon's own corners
+    std::vector<uint32_t> flat_indices;         // flat: triangles, provoking (lit) vertex first
     std::vector<gpu::GlintLight> lights;        // directional, point, spot (see punctual.h)
     std::vector<gpu::GlintMaterial> materials;
     gpu::GlintFrame frame{};

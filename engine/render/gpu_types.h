@@ -26,15 +26,18 @@ struct Vertex {
 };
 static_assert(sizeof(Vertex) == 40);
 
-// Vertex for flat shading (not indexed: every triangle has its own three): locations 0..4.
-// normal and light_point are the polygon's, identical on all vertices of one polygon.
+// Vertex for flat shading: locations 0..5. Every polygon has its own vertices; normal and
+// light_point are the polygon's. Only the vertex with `lit` = 1 evaluates the model: it is the
+// first (Vulkan's provoking) vertex of every triangle of its polygon (the fan's shared corner),
+// so a polygon is lit once however many triangles it has.
 struct FlatVertex {
     float position[3];
     float normal[3];
     float tint[3];
     uint32_t material;
     float light_point[3];
+    uint32_t lit;
 };
-static_assert(sizeof(FlatVertex) == 52);
+static_assert(sizeof(FlatVertex) == 56);
 
 } // namespace glint::gpu

@@ -48,7 +48,8 @@ void vertex_layout(Shading shading, vk::GraphicsPipelineDesc& d) {
                         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FlatVertex, normal)},
                         {2, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FlatVertex, tint)},
                         {3, 0, VK_FORMAT_R32_UINT, offsetof(FlatVertex, material)},
-                        {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FlatVertex, light_point)}};
+                        {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FlatVertex, light_point)},
+                        {5, 0, VK_FORMAT_R32_UINT, offsetof(FlatVertex, lit)}};
     } else {
         d.bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
         d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
@@ -224,9 +225,10 @@ struct Renderer::Impl {
         if (r.shading == Shading::flat) {
             vertices = vk::create_buffer_with(*ctx, data->flat_vertices.data(),
                                               data->flat_vertices.size() * sizeof(gpu::FlatVertex), vb);
-            indices.reset();
-            draw_count = uint32_t(data->flat_vertices.size());
-            indexed = false;
+            indices = vk::create_buffer_with(*ctx, data->flat_indices.data(), data->flat_indices.size() * sizeof(uint32_t),
+                                             VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+            draw_count = uint32_t(data->flat_indices.size());
+            indexed = true;
         } else {
             vertices = vk::create_buffer_with(*ctx, data->vertices.data(), data->vertices.size() * sizeof(gpu::Vertex), vb);
             indices = vk::create_buffer_with(*ctx, data->indices.data(), data->indices.size() * sizeof(uint32_t),

@@ -13,9 +13,11 @@ file(GLOB_RECURSE GLINT_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp)
 
 add_library(glint STATIC ${GLINT_ENGINE_SOURCES})
+# include/glint/ is the stable API; the rooms under engine/ (io/scene_file.h, truth/, metrics/...)
+# are reachable too, for embedders who want the loaders, the ground truth or the metrics.
 target_include_directories(glint
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(glint
   PUBLIC glm::glm Vulkan::Vulkan
   PRIVATE glint_shaders nlohmann_json::nlohmann_json PNG::PNG TinyGLTF::TinyGLTF

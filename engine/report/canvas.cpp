@@ -64,8 +64,9 @@ int text_width(const std::string& s, int scale) {
 
 int text(Image8& image, int x, int y, const std::string& s, Rgb colour, int scale) {
     // stb_easy_font emits axis-aligned quads on an integer grid: 4 vertices of 16 bytes (x, y, z
-    // as floats, then a colour) per quad, about 270 bytes per character.
-    std::vector<char> buffer(s.size() * 300 + 64);
+    // as floats, then a colour) per quad: about 270 bytes per character on average, but up to ~12
+    // quads for the busiest glyphs; a short buffer silently truncates the last characters.
+    std::vector<char> buffer(s.size() * 1024 + 64); // worst case ~12 quads per glyph
     std::string copy = s;
     int quads = stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, buffer.data(), int(buffer.size()));
     for (int q = 0; q < quads; ++q) {

@@ -194,14 +194,14 @@ TEST(Render, OnlyTheVariantsInUseArePipelined) {
     EXPECT_EQ(r->pipeline_count(), 2u);
 }
 
-TEST(Render, TwoSidedLightsBackFacesWithFlippedNormal) {
-    // A plane seen from below, lit from below: one-sided it shows only ambient (N faces away),
-    // two-sided it is lit with -N.
+// A 1-quad plane (normal +Y) under one white diffuse directional light travelling `light_dir`,
+// seen from `eye`; no ambient, so a pixel shows exactly Kd * Id * max(N.L, 0).
+Scene lit_plane(dvec3 eye, dvec3 up, dvec3 light_dir, double diffuse, int size) {
     Scene s;
-    s.camera.eye = {0, -3, 0.01};
+    s.camera.eye = eye;
     s.camera.target = {0, 0, 0};
-    s.camera.up = {0, 0, -1};
-    s.render.width = s.render.height = 32;
+    s.camera.up = up;
+    s.render.width = s.render.height = size;
     s.global_ambient = dvec3(0.0);
     Material m;
     m.ka = dvec3(0);
@@ -212,10 +212,17 @@ TEST(Render, TwoSidedLightsBackFacesWithFlippedNormal) {
     s.objects.push_back(o);
     Light d;
     d.type = LightType::directional;
-    d.direction = {0, 1, 0}; // travels up: lights the underside
-    d.diffuse = dvec3(0.5);
+    d.direction = light_dir;
+    d.diffuse = dvec3(diffuse);
     d.specular = dvec3(0);
     s.lights.push_back(d);
+    return s;
+}
+
+TEST(Render, TwoSidedLightsBackFacesWithFlippedNormal) {
+    // The plane seen from below, lit from below: one-sided it shows only ambient (N faces away),
+    // two-sided it is lit with -N.
+    Scene s = lit_plane({0, -3, 0.01}, {0, 0, -1}, {0, 1, 0}, 0.5, 32);
     auto r = test::make_renderer();
     ASSERT_TRUE(r);
     for (Shading sh : {Shading::flat, Shading::gouraud, Shading::phong}) {
@@ -231,26 +238,10 @@ TEST(Render, TwoSidedLightsBackFacesWithFlippedNormal) {
 }
 
 TEST(Render, FrontFacesAreCounterClockwiseAsInGl) {
-    // The same plane from above with two-sided lighting: front faces use +N, so a light from
-    // above lights it and a light from below does not.
-    Scene s;
-    s.camera.eye = {0, 3, 0.01};
-    s.camera.target = {0, 0, 0};
-    s.render.width = s.render.height = 16;
+    // The plane from above with two-sided lighting: front faces use +N, so a light from above
+    // lights it.
+    Scene s = lit_plane({0, 3, 0.01}, {0, 1, 0}, {0, -1, 0}, 0.25, 16);
     s.render.two_sided = true;
-    s.global_ambient = dvec3(0);
-    Material m;
-    m.ka = dvec3(0);
-    m.kd = dvec3(1);
-    s.materials.push_back(m);
-    Object o;
-    o.shape = PlaneShape{4, 1};
-    s.objects.push_back(o);
-    Light d;
-    d.type = LightType::directional;
-    d.direction = {0, -1, 0};
-    d.diffuse = dvec3(0.25);
-    s.lights.push_back(d);
     auto r = test::make_renderer();
     ASSERT_TRUE(r);
     auto img = r->render_float(s);

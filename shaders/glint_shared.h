@@ -66,10 +66,21 @@ GLINT_CONST uint GLINT_SC_INFINITE_VIEWER = 4u;
 GLINT_CONST uint GLINT_SC_TWO_SIDED = 5u;
 GLINT_CONST uint GLINT_SC_SPECULAR = 6u;      // 0 drops the specular term (textbook Gouraud)
 GLINT_CONST uint GLINT_SC_CLAMP_VERTEX = 7u;  // 1: clamp per-vertex colours (GL) before interpolation
+// Where the lights live and what each of the first 32 is, so that the unrolled loops read them as
+// constants and drop the branches a light does not take (llvmpipe runs both sides of every branch
+// under a mask, and loads a storage buffer lane by lane; a uniform buffer at a constant offset is
+// one scalar load).
+GLINT_CONST uint GLINT_SC_LIGHTS_IN_UNIFORM = 8u; // 1: lights in the uniform buffer, 0: in the storage buffer
+GLINT_CONST uint GLINT_SC_LIGHT_CAPACITY = 9u;    // the uniform buffer's array length (>= 1)
+GLINT_CONST uint GLINT_SC_RANGE_MASK = 10u;       // bit i: light i has a range window (i < 32)
+GLINT_CONST uint GLINT_SC_SMOOTH_MASK = 11u;      // bit i: light i is a smooth (KHR) spot (i < 32)
+GLINT_CONST uint GLINT_SC_TINTED = 12u;           // 1: vertex colours tint ka and kd (0: all white)
+GLINT_CONST uint GLINT_SC_MASKED_LIGHTS = 32u;    // lights past this index are classified at run time
 
 // Descriptor bindings (set 0).
 GLINT_CONST uint GLINT_BINDING_LIGHTS = 0u;
 GLINT_CONST uint GLINT_BINDING_MATERIALS = 1u;
+GLINT_CONST uint GLINT_BINDING_LIGHTS_UNIFORM = 2u; // the same lights as a uniform buffer, when they fit
 
 #ifdef __cplusplus
 #undef GLINT_CONST

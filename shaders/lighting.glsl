@@ -21,8 +21,9 @@ float glint_pow(float x, float n) {
 }
 
 // Angular factor of a spot light; cd = dot(-L, S), the cosine between the axis and the point.
-float glint_spot_factor(GlintLight light, float cd) {
-    if (light.spot.w == GLINT_SPOT_SMOOTH) {
+// smooth_spot says which form the light has (GlintLight.spot.w == GLINT_SPOT_SMOOTH).
+float glint_spot_factor_form(GlintLight light, float cd, bool smooth_spot) {
+    if (smooth_spot) {
         float t = clamp(cd * light.spot.z + light.spot2.x, 0.0, 1.0);
         return t * t;
     }
@@ -30,10 +31,16 @@ float glint_spot_factor(GlintLight light, float cd) {
     return cd >= light.spot.x ? glint_pow(cd, light.spot.y) : 0.0;
 }
 
-// Contribution I_l of one light. kind is GLINT_LIGHT_*; blinn picks (N.H)^n; specular = false
-// drops the specular term.
-vec3 glint_light(GlintLight light, uint kind, GlintMaterial m, vec3 P, vec3 N, vec3 V,
-                 bool blinn, bool specular) {
+float glint_spot_factor(GlintLight light, float cd) {
+    return glint_spot_factor_form(light, cd, light.spot.w == GLINT_SPOT_SMOOTH);
+}
+
+// Contribution I_l of one light whose form the caller knows: has_range must equal
+// (light.attenuation.w > 0) and smooth_spot (light.spot.w == GLINT_SPOT_SMOOTH). A caller that
+// knows them at compile time (glint's own shaders, through specialisation constants) lets the
+// compiler drop the branches the light never takes; the result is glint_light()'s, bit for bit.
+vec3 glint_light_form(GlintLight light, uint kind, bool has_range, bool smooth_spot, GlintMaterial m, vec3 P,
+                      vec3 N, vec3 V, bool blinn, bool specular) {
     vec3 L;
     float scale = 1.0; // f_att * spot
     if (kind == GLINT_LIGHT_DIRECTIONAL) {
@@ -45,12 +52,12 @@ vec3 glint_light(GlintLight light, uint kind, GlintMaterial m, vec3 P, vec3 N, v
         float Dc = max(D, GLINT_MIN_LIGHT_DISTANCE);
         vec4 att = light.attenuation;
         scale = 1.0 / (att.x + att.y * Dc + att.z * Dc * Dc);
-        if (att.w > 0.0) {
+        if (has_range) {
             float r = Dc / att.w;
             float w = clamp(1.0 - r * r * r * r, 0.0, 1.0);
             scale *= w * w;
         }
-        if (kind == GLINT_LIGHT_SPOT) scale *= glint_spot_factor(light, dot(-L, light.direction.xyz));
+        if (kind == GLINT_LIGHT_SPOT) scale *= glint_spot_factor_form(light, dot(-L, light.direction.xyz), smooth_spot);
     }
     float ndl = dot(N, L);
     vec3 c = m.ka.rgb * light.ambient.rgb + m.kd.rgb * light.diffuse.rgb * max(ndl, 0.0);
@@ -66,6 +73,13 @@ vec3 glint_light(GlintLight light, uint kind, GlintMaterial m, vec3 P, vec3 N, v
         c += m.ks.rgb * light.specular.rgb * glint_pow(s, m.ke.a);
     }
     return scale * c;
+}
+
+// Contribution I_l of one light. kind is GLINT_LIGHT_*; blinn picks (N.H)^n; specular = false
+// drops the specular term.
+vec3 glint_light(GlintLight light, uint kind, GlintMaterial m, vec3 P, vec3 N, vec3 V, bool blinn, bool specular) {
+    return glint_light_form(light, kind, light.attenuation.w > 0.0, light.spot.w == GLINT_SPOT_SMOOTH, m, P, N, V,
+                            blinn, specular);
 }
 
 // The light-independent part: Ke + Ka * Ia_global.

@@ -5,7 +5,10 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec3 in_tint;
-layout(location = 3) flat in uint in_material;
+layout(location = 3) flat in vec4 in_ka;
+layout(location = 4) flat in vec4 in_kd;
+layout(location = 5) flat in vec4 in_ks;
+layout(location = 6) flat in vec4 in_ke;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -14,6 +17,11 @@ void main() {
     vec3 geometric = normalize(cross(dFdx(in_position), dFdy(in_position)));
     vec3 n = glint_safe_normalize(in_normal, gl_FrontFacing ? geometric : -geometric);
     if (TWO_SIDED && !gl_FrontFacing) n = -n;
-    vec3 c = glint_shade(glint_material(in_material, in_tint), in_position, n);
+    GlintMaterial m = GlintMaterial(in_ka, in_kd, in_ks, in_ke);
+    if (TINTED) {
+        m.ka.rgb *= in_tint;
+        m.kd.rgb *= in_tint;
+    }
+    vec3 c = glint_shade(m, in_position, n);
     out_color = vec4(clamp(c, 0.0, 1.0), 1.0);
 }

@@ -3,6 +3,8 @@
 #include "render/variant_key.h"
 #include "scene/camera.h"
 
+#include <algorithm>
+
 namespace glint {
 
 namespace {
@@ -58,13 +60,19 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
     FrameData d;
     d.shading = scene.render.shading;
     std::vector<PunctualLight> lights = punctual_lights(scene.lights, scene.render.area_samples);
-    d.counts = count_kinds(lights);
-    if (d.counts.directional > kMaxDirectionalLights || d.counts.point > kMaxPointLights ||
-        d.counts.spot > kMaxSpotLights)
+    const PunctualCounts& counts = d.forms.counts = count_kinds(lights);
+    if (counts.directional > kMaxDirectionalLights || counts.point > kMaxPointLights ||
+        counts.spot > kMaxSpotLights)
         return input_error(scene.source.string() + ": lights: too many lights (at most " +
                            std::to_string(kMaxDirectionalLights) + " directional, " + std::to_string(kMaxPointLights) +
                            " point lights and area samples, " + std::to_string(kMaxSpotLights) + " spot)");
     for (const PunctualLight& l : lights) d.lights.push_back(pack_light(l));
+    for (size_t i = 0; i < lights.size() && i < gpu::GLINT_SC_MASKED_LIGHTS; ++i) {
+        // The same tests the shader makes on the packed light (glint_light in lighting.glsl).
+        if (d.lights[i].attenuation.w > 0.0f) d.forms.range_mask |= 1u << i;
+        if (d.lights[i].spot.w == gpu::GLINT_SPOT_SMOOTH) d.forms.smooth_mask |= 1u << i;
+    }
+    d.forms.tinted = std::any_of(w.tints.begin(), w.tints.end(), [](dvec3 t) { return t != dvec3(1.0); });
     for (const Material& m : scene.materials) d.materials.push_back(pack_material(m));
     d.frame = pack_frame(scene);
     d.triangle_count = uint32_t(w.triangle_count());

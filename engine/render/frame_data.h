@@ -4,6 +4,7 @@
 
 #include "model/punctual.h"
 #include "render/gpu_types.h"
+#include "render/variant_key.h"
 #include "scene/world.h"
 
 #include <glint/result.h>
@@ -22,7 +23,7 @@ struct FrameData {
     std::vector<gpu::GlintLight> lights;        // directional, point, spot (see punctual.h)
     std::vector<gpu::GlintMaterial> materials;
     gpu::GlintFrame frame{};
-    PunctualCounts counts;
+    SceneForms forms;                           // light counts and forms, vertex tints
     uint32_t triangle_count = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <glint/renderer.h>
 
 #include "render/frame_data.h"
+#include "render/spec_constants.h"
 #include "render/variant_key.h"
 #include "scene/world.h"
 #include "vk/check.h"
@@ -32,6 +33,19 @@ double ms_since(Clock::time_point t0) {
 }
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+// Set 0, as shaders/shade_scene.glsl declares it. The lights are bound twice, as a storage buffer
+// (any count) and as a uniform buffer (fast on llvmpipe; used when they fit the device's limit).
+struct BindingSlot {
+    uint32_t binding;
+    VkDescriptorType type;
+};
+constexpr uint32_t kBindings = 3;
+constexpr BindingSlot kBindingSlots[kBindings] = {
+    {gpu::GLINT_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {gpu::GLINT_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {gpu::GLINT_BINDING_LIGHTS_UNIFORM, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+};
 
 VkFormat color_format(const VariantKey& k) {
     if (k.float_target) return VK_FORMAT_R32G32B32A32_SFLOAT;
@@ -88,7 +102,7 @@ struct Renderer::Impl {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    std::unordered_map<uint64_t, VkPipeline> pipelines;
+    std::unordered_map<VariantKey, VkPipeline, VariantKeyHash> pipelines;
 
     // Render targets, rebuilt when size, format or sample count change.
     struct Targets {
@@ -133,15 +147,15 @@ struct Renderer::Impl {
     }
 
     void create_layouts() {
-        VkDescriptorSetLayoutBinding b[2]{};
-        for (uint32_t i = 0; i < 2; ++i) {
-            b[i].binding = i == 0 ? gpu::GLINT_BINDING_LIGHTS : gpu::GLINT_BINDING_MATERIALS;
-            b[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        VkDescriptorSetLayoutBinding b[kBindings]{};
+        for (uint32_t i = 0; i < kBindings; ++i) {
+            b[i].binding = kBindingSlots[i].binding;
+            b[i].descriptorType = kBindingSlots[i].type;
             b[i].descriptorCount = 1;
             b[i].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
         }
         VkDescriptorSetLayoutCreateInfo si{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-        si.bindingCount = 2;
+        si.bindingCount = kBindings;
         si.pBindings = b;
         VK_CHECK(vkCreateDescriptorSetLayout(ctx->device, &si, nullptr, &set_layout));
         VkPushConstantRange pc{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GlintFrame)};
@@ -151,32 +165,31 @@ struct Renderer::Impl {
         li.pushConstantRangeCount = 1;
         li.pPushConstantRanges = &pc;
         VK_CHECK(vkCreatePipelineLayout(ctx->device, &li, nullptr, &layout));
-        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
+        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}};
         VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         pi.maxSets = 1;
-        pi.poolSizeCount = 1;
-        pi.pPoolSizes = &size;
+        pi.poolSizeCount = 2;
+        pi.pPoolSizes = sizes;
         VK_CHECK(vkCreateDescriptorPool(ctx->device, &pi, nullptr, &pool));
     }
 
     VkPipeline pipeline_for(const VariantKey& k, bool* created) {
         *created = false;
-        auto it = pipelines.find(k.bits());
+        auto it = pipelines.find(k);
         if (it != pipelines.end()) return it->second;
-        vk::SpecConstants spec({k.counts.directional, k.counts.point, k.counts.spot, uint32_t(k.blinn),
-                                uint32_t(k.infinite_viewer), uint32_t(k.two_sided), uint32_t(k.specular),
-                                uint32_t(k.clamp_vertex)});
+        SpecValues values = spec_values(k);
+        VkSpecializationInfo spec = spec_info(values);
         vk::GraphicsPipelineDesc d;
         d.vertex = vert[int(k.shading)];
         d.fragment = frag[int(k.shading)];
-        d.specialization = spec.info();
+        d.specialization = &spec;
         d.layout = layout;
         vertex_layout(k.shading, d);
         d.color_format = color_format(k);
         d.depth_format = kDepthFormat;
         d.samples = k.msaa4 ? VK_SAMPLE_COUNT_4_BIT : VK_SAMPLE_COUNT_1_BIT;
         VkPipeline p = vk::create_graphics_pipeline(*ctx, cache->handle(), d);
-        pipelines.emplace(k.bits(), p);
+        pipelines.emplace(k, p);
         *created = true;
         return p;
     }
@@ -236,8 +249,12 @@ struct Renderer::Impl {
             draw_count = uint32_t(data->indices.size());
             indexed = true;
         }
-        lights = vk::create_buffer_with(*ctx, data->lights.data(), data->lights.size() * sizeof(gpu::GlintLight),
-                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        // At least one (zero) light, so that the uniform binding's one-element array is backed.
+        if (data->lights.empty()) data->lights.emplace_back();
+        VkDeviceSize light_bytes = data->lights.size() * sizeof(gpu::GlintLight);
+        bool lights_in_uniform = light_bytes <= ctx->info.max_uniform_buffer_range;
+        lights = vk::create_buffer_with(*ctx, data->lights.data(), light_bytes,
+                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
         materials = vk::create_buffer_with(*ctx, data->materials.data(),
                                            data->materials.size() * sizeof(gpu::GlintMaterial),
                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
@@ -248,19 +265,24 @@ struct Renderer::Impl {
         ai.descriptorSetCount = 1;
         ai.pSetLayouts = &set_layout;
         VK_CHECK(vkAllocateDescriptorSets(ctx->device, &ai, &set));
-        VkDescriptorBufferInfo bi[2] = {{lights.buffer, 0, VK_WHOLE_SIZE}, {materials.buffer, 0, VK_WHOLE_SIZE}};
-        VkWriteDescriptorSet w[2]{};
-        for (uint32_t i = 0; i < 2; ++i) {
+        // The uniform binding sees as many lights as the shader's array holds (spec_values):
+        // all of them when they fit, else the first one (the shader then reads the storage buffer).
+        VkDeviceSize uniform_bytes = lights_in_uniform ? light_bytes : sizeof(gpu::GlintLight);
+        VkDescriptorBufferInfo bi[kBindings] = {{lights.buffer, 0, VK_WHOLE_SIZE},
+                                                {materials.buffer, 0, VK_WHOLE_SIZE},
+                                                {lights.buffer, 0, uniform_bytes}};
+        VkWriteDescriptorSet w[kBindings]{};
+        for (uint32_t i = 0; i < kBindings; ++i) {
             w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
             w[i].dstSet = set;
-            w[i].dstBinding = i == 0 ? gpu::GLINT_BINDING_LIGHTS : gpu::GLINT_BINDING_MATERIALS;
+            w[i].dstBinding = kBindingSlots[i].binding;
             w[i].descriptorCount = 1;
-            w[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            w[i].descriptorType = kBindingSlots[i].type;
             w[i].pBufferInfo = &bi[i];
         }
-        vkUpdateDescriptorSets(ctx->device, 2, w, 0, nullptr);
+        vkUpdateDescriptorSets(ctx->device, kBindings, w, 0, nullptr);
 
-        key = make_variant_key(r, data->counts, t == Target::rgba32f);
+        key = make_variant_key(r, data->forms, t == Target::rgba32f, lights_in_uniform);
         bool created = false;
         pipeline = pipeline_for(key, &created);
         ensure_targets({uint32_t(r.width), uint32_t(r.height)}, color_format(key), key.msaa4);
@@ -272,7 +294,7 @@ struct Renderer::Impl {
         stats = {};
         stats.prepare_ms = ms_since(t0);
         stats.triangles = data->triangle_count;
-        stats.lights = data->counts.total();
+        stats.lights = data->forms.counts.total();
         stats.pipeline_created = created;
         return Ok{};
     }

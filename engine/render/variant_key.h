@@ -1,5 +1,6 @@
-// The pipeline variant key: everything that shapes a pipeline, as one 64-bit value.
+// The pipeline variant key: everything that shapes a pipeline, as two 64-bit words.
 //
+// bits() (word 0):
 //   bits  0-1  shading         0 flat, 1 gouraud, 2 phong        (3 is invalid)
 //   bit   2    blinn           (N.H)^n instead of (R.V)^n
 //   bit   3    infinite viewer
@@ -9,9 +10,14 @@
 //   bit   7    float target    R32G32B32A32_SFLOAT instead of R8G8B8A8
 //   bit   8    srgb            R8G8B8A8_SRGB target (8-bit only)
 //   bit   9    msaa 4x
+//   bit  10    tinted          the scene has vertex colours other than white
+//   bit  11    lights uniform  lights read from the uniform buffer (they fit in it)
 //   bits 16-27 directional light count   (at most 4095)
 //   bits 28-43 point light count, area samples included (at most 65535)
 //   bits 44-55 spot light count          (at most 4095)
+// forms() (word 1): the light forms of the first GLINT_SC_MASKED_LIGHTS lights,
+//   bits  0-31 range mask      light i has a glTF range window
+//   bits 32-63 smooth mask     light i is a smooth (KHR) spot
 //
 // Filters drop bits a variant ignores, so equal pipelines get equal keys: `specular` and
 // `clamp vertex` exist only for Gouraud; srgb only with the 8-bit target.
@@ -22,6 +28,7 @@
 #include <glint/scene.h>
 
 #include <cstdint>
+#include <functional>
 
 namespace glint {
 
@@ -35,14 +42,26 @@ struct VariantKey {
     bool float_target = false;
     bool srgb = false;
     bool msaa4 = false;
+    bool tinted = true;
+    bool lights_in_uniform = false;
     PunctualCounts counts;
+    uint32_t range_mask = 0;
+    uint32_t smooth_mask = 0;
 
     uint64_t bits() const {
         return uint64_t(shading) | uint64_t(blinn) << 2 | uint64_t(infinite_viewer) << 3 |
                uint64_t(two_sided) << 4 | uint64_t(specular) << 5 | uint64_t(clamp_vertex) << 6 |
-               uint64_t(float_target) << 7 | uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 |
-               uint64_t(counts.directional & 0xfff) << 16 | uint64_t(counts.point & 0xffff) << 28 |
-               uint64_t(counts.spot & 0xfff) << 44;
+               uint64_t(float_target) << 7 | uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 | uint64_t(tinted) << 10 |
+               uint64_t(lights_in_uniform) << 11 | uint64_t(counts.directional & 0xfff) << 16 |
+               uint64_t(counts.point & 0xffff) << 28 | uint64_t(counts.spot & 0xfff) << 44;
+    }
+    uint64_t forms() const { return uint64_t(range_mask) | uint64_t(smooth_mask) << 32; }
+    bool operator==(const VariantKey& o) const { return bits() == o.bits() && forms() == o.forms(); }
+};
+
+struct VariantKeyHash {
+    size_t operator()(const VariantKey& k) const {
+        return std::hash<uint64_t>()(k.bits() * 0x9e3779b97f4a7c15ull ^ k.forms());
     }
 };
 
@@ -50,7 +69,17 @@ inline constexpr uint32_t kMaxDirectionalLights = 4095;
 inline constexpr uint32_t kMaxPointLights = 65535;
 inline constexpr uint32_t kMaxSpotLights = 4095;
 
-inline VariantKey make_variant_key(const RenderSettings& r, const PunctualCounts& counts, bool float_target) {
+// What the scene's lights and vertices contribute to the key (render/frame_data.cpp fills it).
+struct SceneForms {
+    PunctualCounts counts;
+    uint32_t range_mask = 0;
+    uint32_t smooth_mask = 0;
+    bool tinted = true;
+};
+
+// lights_in_uniform: the renderer decides, from the light count and the device's uniform limit.
+inline VariantKey make_variant_key(const RenderSettings& r, const SceneForms& forms, bool float_target,
+                                   bool lights_in_uniform) {
     VariantKey k;
     k.shading = r.shading;
     k.blinn = r.specular == SpecularModel::blinn;
@@ -61,7 +90,11 @@ inline VariantKey make_variant_key(const RenderSettings& r, const PunctualCounts
     k.float_target = float_target;
     k.srgb = !float_target && r.srgb;
     k.msaa4 = r.msaa == 4;
-    k.counts = counts;
+    k.tinted = forms.tinted;
+    k.lights_in_uniform = lights_in_uniform;
+    k.counts = forms.counts;
+    k.range_mask = forms.range_mask;
+    k.smooth_mask = forms.smooth_mask;
     return k;
 }
 

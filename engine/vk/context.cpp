@@ -96,6 +96,7 @@ DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
     info.max_image_dimension_2d = p.limits.maxImageDimension2D;
     info.max_push_constants_size = p.limits.maxPushConstantsSize;
     info.max_storage_buffer_range = p.limits.maxStorageBufferRange;
+    info.max_uniform_buffer_range = p.limits.maxUniformBufferRange;
     info.max_color_samples = p.limits.framebufferColorSampleCounts;
 
     uint32_t family = 0;

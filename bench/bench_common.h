@@ -21,12 +21,23 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 namespace bench {
 
 using Clock = std::chrono::steady_clock;
 
 inline double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// CPU time of the whole process (every thread: llvmpipe's raster threads included), in ms. On a
+// shared machine a frame's CPU time is steadier than its wall time, which waits for the cores.
+inline double process_cpu_ms() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    auto ms = [](timeval t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) * 1e-3; };
+    return ms(u.ru_utime) + ms(u.ru_stime);
 }
 
 struct Args {
@@ -121,6 +132,7 @@ struct FrameReport {
     const char* program = "";
     std::string device;         // GL_RENDERER or the Vulkan device name
     std::vector<double> frame_ms; // warm frames
+    double cpu_ms_per_frame = 0;  // process CPU time over the warm frames / their count
     int passes = 1;
     unsigned lights = 0;        // punctual lights (area lights expanded)
     unsigned triangles = 0;
@@ -130,17 +142,17 @@ struct FrameReport {
     double first_frame_ms = 0;  // first draw incl. readback (pays shader JIT on llvmpipe/lavapipe)
 };
 
-// One line: {"program", "device", "shading", "width", "height", "frames", "median_ms", "min_ms",
+// One line: {"program", "device", "shading", "width", "height", "frames", "median_ms", "min_ms", "cpu_ms",
 // "passes", "lights", "triangles", "startup": {"load_ms", "context_ms", "prepare_ms",
 // "first_frame_ms"}}.
 inline void print_frame_json(const Args& a, const FrameReport& r) {
     double mn = r.frame_ms.empty() ? 0 : *std::min_element(r.frame_ms.begin(), r.frame_ms.end());
     std::printf("{\"program\": \"%s\", \"device\": \"%s\", \"scene\": \"%s\", \"shading\": \"%s\", \"width\": %d, "
-                "\"height\": %d, \"frames\": %zu, \"median_ms\": %.4f, \"min_ms\": %.4f, \"passes\": %d, "
+                "\"height\": %d, \"frames\": %zu, \"median_ms\": %.4f, \"min_ms\": %.4f, \"cpu_ms\": %.4f, \"passes\": %d, "
                 "\"lights\": %u, \"triangles\": %u, \"startup\": {\"load_ms\": %.3f, \"context_ms\": %.3f, "
                 "\"prepare_ms\": %.3f, \"first_frame_ms\": %.3f}}\n",
                 r.program, r.device.c_str(), a.scene.c_str(), shading_name(a.shading), a.width, a.height,
-                r.frame_ms.size(), median(r.frame_ms), mn, r.passes, r.lights, r.triangles, r.load_ms, r.context_ms,
+                r.frame_ms.size(), median(r.frame_ms), mn, r.cpu_ms_per_frame, r.passes, r.lights, r.triangles, r.load_ms, r.context_ms,
                 r.prepare_ms, r.first_frame_ms);
     std::fflush(stdout);
 }

@@ -8,6 +8,7 @@
 
 #include "io/image_io.h"
 
+#include <glint/heap.h>
 #include <glint/renderer.h>
 
 #include <cstdio>
@@ -25,6 +26,7 @@ int fail(const glint::Error& e) {
 
 int main(int argc, char** argv) {
     auto t_start = bench::Clock::now();
+    glint::keep_heap_resident(); // as the glint CLI does, and as the peer does for Mesa's buffers
     bench::Args args = bench::parse_args(argc, argv);
     if (args.once || args.compat_check) bench::usage_error(kProgram, "--once and --compat-check are the peer's; "
                                                                      "time `glint render` for start-to-PNG");
@@ -53,12 +55,14 @@ int main(int argc, char** argv) {
     rep.prepare_ms = bench::ms_between(t_context, t_prepared);
     rep.first_frame_ms = bench::ms_between(t_prepared, t_first);
     rep.frame_ms.reserve(size_t(args.frames));
+    double cpu0 = bench::process_cpu_ms();
     for (int i = 0; i < args.frames; ++i) {
         auto t0 = bench::Clock::now();
         image = r.draw8();
         rep.frame_ms.push_back(bench::ms_between(t0, bench::Clock::now()));
         if (!image) return fail(image.error());
     }
+    rep.cpu_ms_per_frame = (bench::process_cpu_ms() - cpu0) / args.frames;
     if (!args.out.empty())
         if (glint::Status st = glint::write_png(args.out, *image); !st) return fail(st.error());
     bench::print_frame_json(args, rep);

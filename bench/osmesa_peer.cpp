@@ -1,10 +1,13 @@
-// glint_osmesa_peer: the same scene drawn the way the lecture's own pipeline draws it, with OpenGL
-// 1.x fixed-function lighting (glLight/glMaterial, Blinn specular as GL does) on Mesa's llvmpipe
-// through OSMesa. It is the peer that issue 6 measures glint against, so it should be a good GL
-// program, not a strawman: geometry is uploaded once into buffer objects (GL 1.5), and a frame is
-// state + draws + glFinish + glReadPixels.
+// glint_osmesa_peer: the same scene drawn the way OpenGL programs draw it on Mesa's llvmpipe
+// through OSMesa: flat and Gouraud with the lecture's own pipeline, OpenGL 1.x fixed-function
+// lighting (glLight/glMaterial, Blinn specular as GL does), and `--shading phong` with an OpenGL 2
+// program that lights per pixel (GLSL 1.20, bench/gl2_lighting.h). It is the peer glint is
+// measured against, so it should be a good GL program, not a strawman: geometry is uploaded once
+// into buffer objects (GL 1.5); a frame is state + draws + glFinish, and the image is read from
+// the buffer OSMesa renders into (no glReadPixels copy, which a GL program on OSMesa would not
+// make); glibc is told to keep Mesa's per-draw buffers mapped (glint/heap.h), as glint is.
 //
-//   glint_osmesa_peer SCENE.json --shading flat|gouraud --size WxH --frames N [--out OUT.png]
+//   glint_osmesa_peer SCENE.json --shading flat|gouraud|phong --size WxH --frames N [--out OUT.png]
 //   glint_osmesa_peer SCENE.json --shading gouraud --size WxH --once --out OUT.png
 //   glint_osmesa_peer SCENE.json --compat-check
 //
@@ -22,6 +25,7 @@
 // between such a vertex and its neighbours. (Flat is exact: the clamped sum of clamped parts is
 // the clamped sum.)
 #include "bench_common.h"
+#include "gl2_lighting.h"
 
 #include "io/image_io.h"
 #include "model/punctual.h"
@@ -32,6 +36,8 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+
+#include <glint/heap.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -57,11 +63,12 @@ std::vector<std::string> compat_differences(const glint::Scene& s, const glint::
                                             size_t punctual_count) {
     std::vector<std::string> d;
     const glint::RenderSettings& r = s.render;
+    bool fixed_function = r.shading != glint::Shading::phong;
     if (r.shading == glint::Shading::gouraud && punctual_count > kGlMinMaxLights)
         d.push_back(std::to_string(punctual_count) + " lights > GL_MAX_LIGHTS: drawn in additive passes, which "
                     "clamp vertex colours per pass (brighter where a vertex's sum exceeds 1)");
-    if (r.shading == glint::Shading::phong) d.push_back("shading phong: GL 1.x lights per vertex only");
-    if (r.specular != glint::SpecularModel::blinn) d.push_back("specular phong: GL has only Blinn (N.H)^n");
+    if (fixed_function && r.specular != glint::SpecularModel::blinn)
+        d.push_back("specular phong: GL fixed-function has only Blinn (N.H)^n");
     if (r.shading == glint::Shading::flat && r.flat_convention != glint::FlatConvention::provoking)
         d.push_back("flat_convention centroid: GL_FLAT takes the provoking (last) vertex's colour");
     if (r.shading == glint::Shading::gouraud && !r.clamp_vertex_colors)
@@ -73,11 +80,13 @@ std::vector<std::string> compat_differences(const glint::Scene& s, const glint::
         if (l.range > 0 && l.type != glint::LightType::directional) d.push_back(at + ".range: GL has no range window");
         if (l.type == glint::LightType::spot && l.spot_form == glint::SpotForm::smooth)
             d.push_back(at + ": smooth spot cone: GL has only cutoff/exponent");
-        if (l.type == glint::LightType::spot && l.spot_form == glint::SpotForm::gl && l.exponent > kGlMaxExponent)
+        if (fixed_function && l.type == glint::LightType::spot && l.spot_form == glint::SpotForm::gl &&
+            l.exponent > kGlMaxExponent)
             d.push_back(at + ".exponent > 128: GL's limit (clamped)");
     }
     for (const glint::Material& m : s.materials)
-        if (m.shininess > kGlMaxExponent) d.push_back("materials." + m.name + ".shininess > 128: GL's limit (clamped)");
+        if (fixed_function && m.shininess > kGlMaxExponent)
+            d.push_back("materials." + m.name + ".shininess > 128: GL's limit (clamped)");
     for (const glint::dvec3& t : w.tints)
         if (t != glint::dvec3(1.0)) {
             d.push_back("vertex colours: not drawn (GL_COLOR_MATERIAL cannot multiply both ka and kd)");
@@ -105,6 +114,7 @@ struct DrawRange {
 
 struct Peer {
     const glint::Scene* scene = nullptr;
+    GLuint program = 0; // the GL 2 per-pixel program (--shading phong), else 0
     std::vector<glint::PunctualLight> lights;
     std::vector<DrawRange> ranges;
     int max_lights = 8;
@@ -205,8 +215,81 @@ void set_lights(const Peer& p, size_t first) {
     }
 }
 
+GLuint compile(GLenum stage, const std::string& source) {
+    GLuint sh = glCreateShader(stage);
+    const char* text = source.c_str();
+    glShaderSource(sh, 1, &text, nullptr);
+    glCompileShader(sh);
+    GLint ok = 0;
+    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetShaderInfoLog(sh, sizeof log, nullptr, log);
+        std::fprintf(stderr, "%s: GLSL compile failed:\n%s\n%s\n", kProgram, log, source.c_str());
+        std::exit(1);
+    }
+    return sh;
+}
+
+// Builds the per-pixel program and sets the uniforms that do not depend on the material.
+void setup_program(Peer& p) {
+    const glint::Scene& s = *p.scene;
+    GLuint prog = glCreateProgram();
+    glAttachShader(prog, compile(GL_VERTEX_SHADER, bench::gl2_vertex_source()));
+    glAttachShader(prog, compile(GL_FRAGMENT_SHADER, bench::gl2_fragment_source(p.lights, s.render)));
+    glLinkProgram(prog);
+    GLint ok = 0;
+    glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        std::fprintf(stderr, "%s: GLSL link failed\n", kProgram);
+        std::exit(1);
+    }
+    glUseProgram(prog);
+    p.program = prog;
+    auto u3 = [&](const char* name, glint::dvec3 v) {
+        glUniform3f(glGetUniformLocation(prog, name), float(v.x), float(v.y), float(v.z));
+    };
+    u3("u_eye", s.camera.eye);
+    u3("u_view_dir", glint::infinite_view_dir(s.camera));
+    for (size_t i = 0; i < p.lights.size(); ++i) {
+        const glint::PunctualLight& l = p.lights[i];
+        std::string k = "[" + std::to_string(i) + "]";
+        u3(("u_pos" + k).c_str(), l.kind == glint::PunctualKind::directional ? l.direction : l.position);
+        u3(("u_att" + k).c_str(), l.attenuation);
+        glUniform4f(glGetUniformLocation(prog, ("u_spot" + k).c_str()), float(l.direction.x), float(l.direction.y),
+                    float(l.direction.z), float(l.cos_cutoff));
+        glUniform1f(glGetUniformLocation(prog, ("u_spot_exp" + k).c_str()), float(l.exponent));
+    }
+}
+
+// Per material: what GL's gl_FrontLightProduct and sceneColor hold.
+void set_material_uniforms(const Peer& p, const glint::Material& m) {
+    const glint::Scene& s = *p.scene;
+    auto u3 = [&](const std::string& name, glint::dvec3 v) {
+        glUniform3f(glGetUniformLocation(p.program, name.c_str()), float(v.x), float(v.y), float(v.z));
+    };
+    u3("u_scene_color", m.ke + m.ka * s.global_ambient);
+    glUniform1f(glGetUniformLocation(p.program, "u_shininess"), float(m.shininess));
+    for (size_t i = 0; i < p.lights.size(); ++i) {
+        const glint::PunctualLight& l = p.lights[i];
+        std::string k = "[" + std::to_string(i) + "]";
+        u3("u_amb" + k, m.ka * l.ambient);
+        u3("u_dif" + k, m.kd * l.diffuse);
+        u3("u_spec" + k, m.ks * l.specular);
+    }
+}
+
 void draw_frame(const Peer& p) {
     const glint::Scene& s = *p.scene;
+    if (p.program) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        for (const DrawRange& r : p.ranges) {
+            set_material_uniforms(p, s.materials[r.material]);
+            glDrawElements(GL_TRIANGLES, GLsizei(r.count), GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(r.first * sizeof(uint32_t)));
+        }
+        return;
+    }
     bool drop_specular = s.render.shading == glint::Shading::gouraud && !s.render.gouraud_specular;
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (int pass = 0; pass < p.passes; ++pass) {
@@ -238,13 +321,10 @@ void draw_frame(const Peer& p) {
     }
 }
 
-// The frame's pixels into `pixels` (GL order: bottom row first). glFinish first so the time of a
-// frame includes all of the rendering, as glint's draw waits for its fence.
-void read_back(const glint::Scene& s, std::vector<uint8_t>& pixels) {
-    glFinish();
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, s.render.width, s.render.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-}
+// glFinish: the time of a frame includes all of the rendering, as glint's draw waits for its
+// fence, and OSMesa has then written the frame into the buffer it was given (GL order: bottom
+// row first), which is where a GL program on OSMesa reads its image.
+void finish_frame() { glFinish(); }
 
 // GL's origin is the bottom-left corner; glint's images are top row first.
 glint::Image8 to_image(const glint::Scene& s, const std::vector<uint8_t>& pixels) {
@@ -259,6 +339,7 @@ glint::Image8 to_image(const glint::Scene& s, const std::vector<uint8_t>& pixels
 
 int main(int argc, char** argv) {
     auto t_start = bench::Clock::now();
+    glint::keep_heap_resident(); // Mesa's per-draw vertex buffers stay mapped between frames
     bench::Args args = bench::parse_args(argc, argv);
     glint::Scene scene = bench::load_scene_or_exit(kProgram, args);
     glint::WorldMesh world = glint::build_world(scene);
@@ -273,10 +354,6 @@ int main(int argc, char** argv) {
         if (diffs.empty()) std::printf("%s: %s: GL fixed-function draws this scene as glint --compat gl does\n",
                                        kProgram, args.scene.c_str());
         return diffs.empty() ? 0 : 1;
-    }
-    if (scene.render.shading == glint::Shading::phong) {
-        std::fprintf(stderr, "%s: --shading phong: GL 1.x has no per-pixel lighting; use flat or gouraud\n", kProgram);
-        return 2;
     }
     for (const std::string& d : diffs) std::fprintf(stderr, "%s: warning: %s\n", kProgram, d.c_str());
 
@@ -299,12 +376,16 @@ int main(int argc, char** argv) {
     p.max_lights = std::max(p.max_lights, 1);
     p.passes = std::max<int>(1, int((p.lights.size() + size_t(p.max_lights) - 1) / size_t(p.max_lights)));
     setup_state(p);
+    if (scene.render.shading == glint::Shading::phong) {
+        glDisable(GL_LIGHTING);
+        p.passes = 1;
+        setup_program(p);
+    }
     upload(world, p);
     auto t_prepared = bench::Clock::now();
 
-    std::vector<uint8_t> pixels(osmesa_buffer.size());
     draw_frame(p);
-    read_back(scene, pixels);
+    finish_frame();
     auto t_first = bench::Clock::now();
     if (GLenum e = glGetError(); e != GL_NO_ERROR) {
         std::fprintf(stderr, "%s: GL error 0x%04x\n", kProgram, e);
@@ -324,16 +405,18 @@ int main(int argc, char** argv) {
     rep.first_frame_ms = bench::ms_between(t_prepared, t_first);
     if (!args.once) {
         rep.frame_ms.reserve(size_t(args.frames));
+        double cpu0 = bench::process_cpu_ms();
         for (int i = 0; i < args.frames; ++i) {
             auto t0 = bench::Clock::now();
             draw_frame(p);
-            read_back(scene, pixels);
+            finish_frame();
             rep.frame_ms.push_back(bench::ms_between(t0, bench::Clock::now()));
         }
+        rep.cpu_ms_per_frame = (bench::process_cpu_ms() - cpu0) / args.frames;
     }
     int code = 0;
     if (!args.out.empty()) {
-        if (glint::Status st = glint::write_png(args.out, to_image(scene, pixels)); !st) {
+        if (glint::Status st = glint::write_png(args.out, to_image(scene, osmesa_buffer)); !st) {
             std::fprintf(stderr, "%s: %s\n", kProgram, st.error().message.c_str());
             code = 1;
         }

@@ -10,7 +10,8 @@ file(GLOB_RECURSE GLINT_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/platform/*.cpp)
 
 add_library(glint STATIC ${GLINT_ENGINE_SOURCES})
 # include/glint/ is the stable API; the rooms under engine/ (io/scene_file.h, truth/, metrics/...)

@@ -1,6 +1,8 @@
 // glint: renders scenes with the classic local illumination model on Vulkan (lavapipe by default).
 #include "cli/commands.h"
 
+#include <glint/heap.h>
+
 #include <cstdio>
 #include <cstring>
 
@@ -22,6 +24,7 @@ const char* kUsage =
 } // namespace
 
 int main(int argc, char** argv) {
+    glint::keep_heap_resident(); // per-frame buffers stay mapped (see glint/heap.h)
     if (argc < 2) {
         std::fputs(kUsage, stderr);
         return 2;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""glint vs the OpenGL fixed-function peer (OSMesa, llvmpipe) on the same CPU, in one run (issue 6).
+"""glint vs OpenGL peers (OSMesa, llvmpipe) on the same CPU, in one run (issues 6 and 9).
 
     python3 bench/compare_peer.py [--build build] [--reps 5] [--frames 30] [--markdown out.md]
 
@@ -8,8 +8,10 @@ one process per measurement), k repetitions each, and prints Markdown tables of 
 ratio glint/peer (< 1: glint is faster):
 
   1. warm frame time (render + readback into host memory; both programs report the median of
-     --frames warm frames after one untimed first frame; the table shows the median over reps)
-     at each --sizes for flat vs flat, gouraud vs gouraud and glint phong vs peer gouraud;
+     --frames warm frames after one untimed first frame, and the process CPU time per frame; the
+     table shows the medians over reps) at each --sizes for flat vs GL fixed-function flat,
+     gouraud vs GL-FF gouraud, glint phong vs the GL 2 per-pixel program (peer --shading phong)
+     and glint phong vs GL-FF gouraud;
   2. process start-to-PNG: `glint render ... -o x.png` vs `glint_osmesa_peer --once --out x.png`
      as whole processes, with Mesa's shader disk cache disabled (cold: MESA_SHADER_CACHE_DISABLE)
      and warm (the cache filled by an untimed run first). lavapipe's VkPipelineCache holds
@@ -37,9 +39,11 @@ import zlib
 
 DEFAULT_SCENES = ["scenes/bench_sphere.json", "scenes/showcase.json"]
 # (glint shading, peer shading): the pairs the issue's targets talk about.
-FRAME_PAIRS = [("flat", "flat"), ("gouraud", "gouraud"), ("phong", "gouraud")]
-# One rep's processes: each peer run sits between glint runs; glint phong pairs with peer gouraud.
-FRAME_RUNS = [("glint", "flat"), ("peer", "flat"), ("glint", "gouraud"), ("peer", "gouraud"), ("glint", "phong")]
+FRAME_PAIRS = [("flat", "flat"), ("gouraud", "gouraud"), ("phong", "phong"), ("phong", "gouraud")]
+# One rep's processes, glint and peer alternating.
+FRAME_RUNS = [("glint", "flat"), ("peer", "flat"), ("glint", "gouraud"), ("peer", "gouraud"), ("glint", "phong"),
+              ("peer", "phong")]
+PEER_NAMES = {"flat": "GL-FF flat", "gouraud": "GL-FF gouraud", "phong": "GL 2 per-pixel"}
 
 
 def run(cmd, env, capture=True):
@@ -185,20 +189,23 @@ def main():
                     j = frame_json([exe, scene, "--shading", shading, "--size", f"{size}x{size}",
                                     "--frames", str(args.frames)], env)
                     res.setdefault((side, shading), []).append(j["median_ms"])
+                    res.setdefault((side, shading, "cpu"), []).append(j["cpu_ms"])
                     res[(side, "meta")] = j
                     devices[side] = j["device"]
             for g_shading, p_shading in FRAME_PAIRS:
                 g = statistics.median(res[("glint", g_shading)])
                 p = statistics.median(res[("peer", p_shading)])
+                gc = statistics.median(res[("glint", g_shading, "cpu")])
+                pc = statistics.median(res[("peer", p_shading, "cpu")])
                 meta = res[("peer", "meta")]
-                frame_rows.append((scene, size, g_shading, p_shading, g, p, meta))
+                frame_rows.append((scene, size, g_shading, p_shading, g, p, gc, pc, meta))
             print(f"  measured {scene} {size}x{size}", file=sys.stderr, flush=True)
 
     # 2. Start-to-PNG, whole processes, and 3. the picture check from the same PNGs.
     png_rows, diff_rows = [], []
     ps = args.png_size
     for scene in args.scenes:
-        for shading in ("flat", "gouraud"):
+        for shading in ("flat", "gouraud", "phong"):
             name = os.path.splitext(os.path.basename(scene))[0]
             g_png = os.path.join(tmp, f"{name}.{shading}.glint.png")
             p_png = os.path.join(tmp, f"{name}.{shading}.peer.png")
@@ -231,20 +238,21 @@ def main():
     cmd = "python3 bench/compare_peer.py " + " ".join(sys.argv[1:])
     emit(f"Machine: {cpu}, {os.cpu_count()} CPUs, {platform.system()} {platform.release()}; "
          f"LP_NUM_THREADS={args.lp_threads}; load average at the end {load[0]:.2f} / {load[1]:.2f} (1 / 5 min).")
-    emit(f"glint: Vulkan on {devices.get('glint', '?')} (lavapipe); peer: OpenGL fixed-function through OSMesa "
-         f"on {devices.get('peer', '?')}.")
+    emit(f"glint: Vulkan on {devices.get('glint', '?')} (lavapipe); peers: OpenGL fixed-function (flat, gouraud) and "
+         f"an OpenGL 2 per-pixel GLSL program (phong) through OSMesa on {devices.get('peer', '?')}; both processes "
+         f"keep glibc's heap resident (glint/heap.h).")
     emit(f"Command: `{cmd.strip()}`; {args.reps} interleaved repetitions, medians; ratio = glint / peer "
          f"(< 1: glint faster).")
     emit()
     emit(f"### Warm frame time (render + readback, ms; median of {args.frames} frames per process, "
-         f"median over {args.reps} processes)")
+         f"median over {args.reps} processes; CPU: process CPU time per frame, all threads)")
     emit()
-    emit("| scene | size | glint | peer | glint ms | peer ms | glint/peer |")
-    emit("|---|---|---|---|---:|---:|---:|")
-    for scene, size, gs, pshad, g, p, meta in frame_rows:
-        label = f"{os.path.basename(scene)} ({meta['triangles']} tris, {meta['lights']} lights"
-        label += f", {meta['passes']} GL passes)" if meta["passes"] > 1 else ")"
-        emit(f"| {label} | {size}² | {gs} | {pshad} | {fmt_ms(g)} | {fmt_ms(p)} | {g / p:.2f} |")
+    emit("| scene | size | glint | peer | glint ms | peer ms | glint/peer | glint/peer (CPU) |")
+    emit("|---|---|---|---|---:|---:|---:|---:|")
+    for scene, size, gs, pshad, g, p, gc, pc, meta in frame_rows:
+        label = f"{os.path.basename(scene)} ({meta['triangles']} tris, {meta['lights']} lights)"
+        emit(f"| {label} | {size}² | {gs} | {PEER_NAMES[pshad]} | {fmt_ms(g)} | {fmt_ms(p)} | {g / p:.2f} | "
+             f"{gc / pc:.2f} |")
     emit()
     emit(f"### Process start-to-PNG ({ps}², ms, whole process, median over {args.reps})")
     emit()

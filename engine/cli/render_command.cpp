@@ -11,10 +11,13 @@
 
 #include <glint/renderer.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 
 namespace glint::cli {
@@ -32,6 +35,8 @@ const std::vector<OptionSpec> kOwnSpecs = {
     {"--device", "", "NAME|INDEX", "Vulkan device (default: lavapipe, the CPU device; see glint info)"},
     {"--no-pipeline-cache", "", "", "do not read or write the on-disk VkPipelineCache"},
     {"--quiet", "-q", "", "print nothing on success"},
+    {"--benchmark", "", "N", "after the image, render N warm frames and print one JSON object with their median "
+                             "and min ms, the start-up breakdown, device, triangles and lights (stdout)"},
 };
 
 const std::vector<OptionSpec> kSpecs = concat(concat(kOwnSpecs, scene_flag_specs()), diff_policy_specs());
@@ -140,6 +145,14 @@ int run_render(const std::vector<std::string>& argv) {
         aq.tolerance = *e;
     }
 
+    long benchmark_frames = 0;
+    if (auto v = args.get("--benchmark")) {
+        auto n = parse_int(*v, "--benchmark", 1, 100000);
+        if (!n) return report(n.error());
+        benchmark_frames = *n;
+        if (!png && !reference) return report(input_error("--benchmark times the 8-bit image: give -o OUT.png"));
+    }
+
     auto scene = load_scene_with_flags(args.positional[0], args, quiet);
     if (!scene) return report(scene.error());
 
@@ -179,11 +192,45 @@ int run_render(const std::vector<std::string>& argv) {
         imagef = std::move(image.value());
         if (!png && !reference) stats = r.stats();
     }
+    // --benchmark: N more frames of the prepared scene (the first one, which paid the JIT, made
+    // the image). Timed like glint_frames: draw, submit, wait, readback into an image.
+    std::vector<double> frame_ms;
+    for (long i = 0; i < benchmark_frames; ++i) {
+        auto t0 = Clock::now();
+        auto frame = r.draw8();
+        frame_ms.push_back(ms_since(t0));
+        if (!frame) return finish(report(frame.error()));
+    }
     auto t_write = Clock::now();
     if (png) if (Status s = write_png(*png, *image8); !s) return finish(report(s.error()));
     if (pfm) if (Status s = write_pfm(*pfm, *imagef); !s) return finish(report(s.error()));
     double write_ms = ms_since(t_write);
-    if (!quiet) {
+    if (benchmark_frames > 0) {
+        std::vector<double> sorted = frame_ms;
+        std::sort(sorted.begin(), sorted.end());
+        size_t n = sorted.size();
+        double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+        nlohmann::ordered_json j;
+        j["scene"] = args.positional[0];
+        j["device"] = r.device().name;
+        j["driver"] = r.device().driver_info;
+        j["width"] = scene->render.width;
+        j["height"] = scene->render.height;
+        j["shading"] = shading_name(scene->render.shading);
+        j["msaa"] = scene->render.msaa;
+        j["triangles"] = stats.triangles;
+        j["lights"] = stats.lights;
+        j["lights_per_pixel"] = stats.lights_per_pixel;
+        j["light_rects"] = stats.light_rects;
+        j["pipelines"] = stats.pipelines_used;
+        j["frames"] = benchmark_frames;
+        j["median_ms"] = median;
+        j["min_ms"] = sorted.front();
+        j["startup"] = {{"device_ms", create_ms}, {"prepare_ms", stats.prepare_ms},
+                        {"first_frame_ms", stats.draw_ms}, {"write_ms", write_ms}};
+        std::printf("%s\n", j.dump().c_str());
+    }
+    if (!quiet && benchmark_frames == 0) {
         // Where a process's time goes: device creation, scene upload + pipeline, the frame
         // (including lavapipe's shader JIT on a pipeline's first draw), encoding and writing.
         std::printf("%s: %dx%d %s on %s, %u triangles, %u lights; device %.1f ms, prepare %.1f ms, draw %.1f ms, "

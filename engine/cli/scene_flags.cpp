@@ -70,6 +70,13 @@ Status apply_flags(const Args& args, Scene& scene) {
         if (!n) return n.error();
         r.area_samples = int(*n);
     }
+    if (Status s = set_enum<bool>(args, "--light-culling", r.light_culling, {{"on", true}, {"off", false}}); !s)
+        return s;
+    if (auto v = args.get("--light-cutoff")) {
+        auto e = parse_double(*v, "--light-cutoff", 0.0, 255.0);
+        if (!e) return e.error();
+        r.light_cutoff = *e;
+    }
     return Ok{};
 }
 
@@ -87,6 +94,10 @@ const std::vector<OptionSpec>& scene_flag_specs() {
         {"--msaa", "", "N", "1 or 4 samples per pixel"},
         {"--area-samples", "", "N", "point samples per area light (overrides the scene)"},
         {"--srgb", "", "", "encode the PNG as sRGB (colours are linear otherwise, like OpenGL)"},
+        {"--light-culling", "", "on|off", "Phong: skip, per 32x32 tile, lights that contribute exactly 0 there "
+                                          "(same bytes; default on)"},
+        {"--light-cutoff", "", "E", "Phong: also skip per tile the weakest lights whose bounded contributions add "
+                                    "up to <= E/255 (no pixel moves by more; default 0)"},
         {"--compat", "", "MODE", "gl: reproduce OpenGL fixed-function (Blinn, GL defaults, clamped vertex colours)"},
     };
     return specs;

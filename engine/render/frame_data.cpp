@@ -46,13 +46,29 @@ gpu::GlintMaterial pack_material(const Material& m) {
     return g;
 }
 
+dmat4 view_projection(const Scene& scene) {
+    double aspect = double(scene.render.width) / double(scene.render.height);
+    return projection_matrix(scene.camera, aspect) * view_matrix(scene.camera);
+}
+
 gpu::GlintFrame pack_frame(const Scene& scene) {
     gpu::GlintFrame f{};
-    double aspect = double(scene.render.width) / double(scene.render.height);
-    f.view_proj = gpu::mat4(projection_matrix(scene.camera, aspect) * view_matrix(scene.camera));
+    f.view_proj = gpu::mat4(view_projection(scene));
     f.eye = v4(scene.camera.eye, 1.0);
     f.view_dir = v4(infinite_view_dir(scene.camera));
     f.global_ambient = v4(scene.global_ambient);
+    return f;
+}
+
+SceneForms light_forms(const std::vector<gpu::GlintLight>& packed, const PunctualCounts& counts, bool tinted) {
+    SceneForms f;
+    f.counts = counts;
+    f.tinted = tinted;
+    for (size_t i = 0; i < packed.size() && i < gpu::GLINT_SC_MASKED_LIGHTS; ++i) {
+        // The same tests the shader makes on the packed light (glint_light in lighting.glsl).
+        if (packed[i].attenuation.w > 0.0f) f.range_mask |= 1u << i;
+        if (packed[i].spot.w == gpu::GLINT_SPOT_SMOOTH) f.smooth_mask |= 1u << i;
+    }
     return f;
 }
 
@@ -60,19 +76,16 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
     FrameData d;
     d.shading = scene.render.shading;
     std::vector<PunctualLight> lights = punctual_lights(scene.lights, scene.render.area_samples);
-    const PunctualCounts& counts = d.forms.counts = count_kinds(lights);
+    const PunctualCounts counts = count_kinds(lights);
     if (counts.directional > kMaxDirectionalLights || counts.point > kMaxPointLights ||
         counts.spot > kMaxSpotLights)
         return input_error(scene.source.string() + ": lights: too many lights (at most " +
                            std::to_string(kMaxDirectionalLights) + " directional, " + std::to_string(kMaxPointLights) +
                            " point lights and area samples, " + std::to_string(kMaxSpotLights) + " spot)");
     for (const PunctualLight& l : lights) d.lights.push_back(pack_light(l));
-    for (size_t i = 0; i < lights.size() && i < gpu::GLINT_SC_MASKED_LIGHTS; ++i) {
-        // The same tests the shader makes on the packed light (glint_light in lighting.glsl).
-        if (d.lights[i].attenuation.w > 0.0f) d.forms.range_mask |= 1u << i;
-        if (d.lights[i].spot.w == gpu::GLINT_SPOT_SMOOTH) d.forms.smooth_mask |= 1u << i;
-    }
-    d.forms.tinted = std::any_of(w.tints.begin(), w.tints.end(), [](dvec3 t) { return t != dvec3(1.0); });
+    d.forms = light_forms(d.lights, counts,
+                          std::any_of(w.tints.begin(), w.tints.end(), [](dvec3 t) { return t != dvec3(1.0); }));
+    d.punctual = std::move(lights);
     for (const Material& m : scene.materials) d.materials.push_back(pack_material(m));
     d.frame = pack_frame(scene);
     d.triangle_count = uint32_t(w.triangle_count());

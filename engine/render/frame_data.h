@@ -20,7 +20,8 @@ struct FrameData {
     std::vector<uint32_t> indices;              // gouraud / phong
     std::vector<gpu::FlatVertex> flat_vertices; // flat: each polygon's own corners
     std::vector<uint32_t> flat_indices;         // flat: triangles, provoking (lit) vertex first
-    std::vector<gpu::GlintLight> lights;        // directional, point, spot (see punctual.h)
+    std::vector<PunctualLight> punctual;        // directional, point, spot (see punctual.h)
+    std::vector<gpu::GlintLight> lights;        // the same, packed
     std::vector<gpu::GlintMaterial> materials;
     gpu::GlintFrame frame{};
     SceneForms forms;                           // light counts and forms, vertex tints
@@ -30,6 +31,11 @@ struct FrameData {
 gpu::GlintLight pack_light(const PunctualLight& light);
 gpu::GlintMaterial pack_material(const Material& m);
 gpu::GlintFrame pack_frame(const Scene& scene);
+dmat4 view_projection(const Scene& scene); // world -> Vulkan clip space, in double (pack_frame's)
+
+// Counts and forms (shade_scene.glsl's masks) of these packed lights, stored directional, point,
+// spot; `tinted` as given.
+SceneForms light_forms(const std::vector<gpu::GlintLight>& packed, const PunctualCounts& counts, bool tinted);
 
 // Builds the arrays for scene.render.shading. Fails (input error) when the scene has more lights
 // of a kind than a variant key can count.

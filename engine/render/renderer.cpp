@@ -3,6 +3,7 @@
 #include <glint/renderer.h>
 
 #include "render/frame_data.h"
+#include "render/light_tiles.h"
 #include "render/spec_constants.h"
 #include "render/variant_key.h"
 #include "scene/world.h"
@@ -21,6 +22,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <set>
 #include <unordered_map>
 
 namespace glint {
@@ -34,8 +36,12 @@ double ms_since(Clock::time_point t0) {
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-// Set 0, as shaders/shade_scene.glsl declares it. The lights are bound twice, as a storage buffer
-// (any count) and as a uniform buffer (fast on llvmpipe; used when they fit the device's limit).
+// Set 0, as shaders/shade_scene.glsl declares it. The lights are bound twice: all of them as a
+// storage buffer (any count), and, when they fit the device's uniform limit, each light set (see
+// render/light_tiles.h) in a uniform buffer behind a dynamic offset (fast on llvmpipe).
+constexpr int kLightTile = 32; // pixels per side of a light-culling tile
+// Exact culling splits the image only when the light evaluations it keeps are at most this share.
+constexpr double kMinCullKept = 0.85;
 struct BindingSlot {
     uint32_t binding;
     VkDescriptorType type;
@@ -44,7 +50,7 @@ constexpr uint32_t kBindings = 3;
 constexpr BindingSlot kBindingSlots[kBindings] = {
     {gpu::GLINT_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {gpu::GLINT_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-    {gpu::GLINT_BINDING_LIGHTS_UNIFORM, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+    {gpu::GLINT_BINDING_LIGHTS_UNIFORM, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
 };
 
 VkFormat color_format(const VariantKey& k) {
@@ -117,13 +123,18 @@ struct Renderer::Impl {
     // The prepared scene.
     bool prepared = false;
     Target target = Target::rgba8;
-    VariantKey key;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    VariantKey key; // of the last light set (they differ only in light counts and forms)
     gpu::GlintFrame frame{};
     VkClearColorValue background{};
-    vk::Buffer vertices, indices, lights, materials;
-    uint32_t draw_count = 0;
-    bool indexed = true;
+    vk::Buffer vertices, indices, lights, light_sets, materials;
+    // One draw per light rectangle: a single full-image draw unless light culling splits the image.
+    struct Draw {
+        VkRect2D scissor{};
+        VkPipeline pipeline = VK_NULL_HANDLE;
+        uint32_t light_offset = 0; // dynamic offset of the rectangle's light set in light_sets
+        uint32_t first_index = 0, index_count = 0;
+    };
+    std::vector<Draw> draws;
     FrameStats stats;
 
     ~Impl() {
@@ -142,6 +153,7 @@ struct Renderer::Impl {
         vertices.reset();
         indices.reset();
         lights.reset();
+        light_sets.reset();
         materials.reset();
         cache.reset();
     }
@@ -165,7 +177,7 @@ struct Renderer::Impl {
         li.pushConstantRangeCount = 1;
         li.pPushConstantRanges = &pc;
         VK_CHECK(vkCreatePipelineLayout(ctx->device, &li, nullptr, &layout));
-        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}};
+        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1}};
         VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         pi.maxSets = 1;
         pi.poolSizeCount = 2;
@@ -232,31 +244,99 @@ struct Renderer::Impl {
         WorldMesh world = build_world(scene);
         auto data = build_frame_data(scene, world);
         if (!data) return data.error();
+        FrameData& fd = *data;
+
+        // The lights each part of the image needs (Phong; render/light_tiles.h). Without culling,
+        // or when every tile needs every light, one set and one full-image draw.
+        const size_t light_count = fd.lights.size();
+        const VkDeviceSize light_size = sizeof(gpu::GlintLight);
+        bool lights_in_uniform = std::max<VkDeviceSize>(light_count, 1) * light_size <= ctx->info.max_uniform_buffer_range;
+        LightTilePlan plan;
+        if (r.shading == Shading::phong && (r.light_culling || r.light_cutoff > 0) && lights_in_uniform &&
+            light_count > 0)
+            plan = plan_light_tiles(world, fd.punctual, scene.materials, view_projection(scene), r.width, r.height,
+                                    {kLightTile, r.light_cutoff / 255.0});
+        // Splitting pays in frame time but costs a pipeline (and its JIT) per distinct light set:
+        // without a cutoff, split only when it saves a real share of the light evaluations.
+        if (!plan.trivial() && r.light_cutoff <= 0 &&
+            plan.lights_per_pixel_kept > kMinCullKept * plan.lights_per_pixel_full)
+            plan = {};
+        if (plan.trivial()) {
+            plan.sets.assign(1, {});
+            for (uint32_t i = 0; i < light_count; ++i) plan.sets[0].push_back(i);
+            plan.rects.assign(1, LightRect{0, 0, r.width, r.height, 0, {}});
+            plan.lights_per_pixel_full = plan.lights_per_pixel_kept = double(light_count);
+        }
+        const bool split = plan.rects.size() > 1;
 
         vkDeviceWaitIdle(ctx->device); // buffers of the previous scene may still be in use
         VkBufferUsageFlags vb = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+        std::vector<uint32_t> rect_indices; // split: each rectangle's triangles, one after another
+        std::vector<std::pair<uint32_t, uint32_t>> rect_ranges; // first index, count
         if (r.shading == Shading::flat) {
-            vertices = vk::create_buffer_with(*ctx, data->flat_vertices.data(),
-                                              data->flat_vertices.size() * sizeof(gpu::FlatVertex), vb);
-            indices = vk::create_buffer_with(*ctx, data->flat_indices.data(), data->flat_indices.size() * sizeof(uint32_t),
+            vertices = vk::create_buffer_with(*ctx, fd.flat_vertices.data(),
+                                              fd.flat_vertices.size() * sizeof(gpu::FlatVertex), vb);
+            indices = vk::create_buffer_with(*ctx, fd.flat_indices.data(), fd.flat_indices.size() * sizeof(uint32_t),
                                              VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-            draw_count = uint32_t(data->flat_indices.size());
-            indexed = true;
+            rect_ranges.push_back({0, uint32_t(fd.flat_indices.size())});
         } else {
-            vertices = vk::create_buffer_with(*ctx, data->vertices.data(), data->vertices.size() * sizeof(gpu::Vertex), vb);
-            indices = vk::create_buffer_with(*ctx, data->indices.data(), data->indices.size() * sizeof(uint32_t),
+            vertices = vk::create_buffer_with(*ctx, fd.vertices.data(), fd.vertices.size() * sizeof(gpu::Vertex), vb);
+            if (split) {
+                for (const LightRect& rect : plan.rects) {
+                    uint32_t first = uint32_t(rect_indices.size());
+                    for (uint32_t tri : rect.triangles)
+                        rect_indices.insert(rect_indices.end(), &fd.indices[3 * size_t(tri)], &fd.indices[3 * size_t(tri)] + 3);
+                    rect_ranges.push_back({first, uint32_t(rect_indices.size()) - first});
+                }
+            } else {
+                rect_ranges.push_back({0, uint32_t(fd.indices.size())});
+            }
+            const std::vector<uint32_t>& idx = split ? rect_indices : fd.indices;
+            indices = vk::create_buffer_with(*ctx, idx.data(), idx.size() * sizeof(uint32_t),
                                              VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-            draw_count = uint32_t(data->indices.size());
-            indexed = true;
         }
-        // At least one (zero) light, so that the uniform binding's one-element array is backed.
-        if (data->lights.empty()) data->lights.emplace_back();
-        VkDeviceSize light_bytes = data->lights.size() * sizeof(gpu::GlintLight);
-        bool lights_in_uniform = light_bytes <= ctx->info.max_uniform_buffer_range;
-        lights = vk::create_buffer_with(*ctx, data->lights.data(), light_bytes,
-                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-        materials = vk::create_buffer_with(*ctx, data->materials.data(),
-                                           data->materials.size() * sizeof(gpu::GlintMaterial),
+
+        // Storage binding: every light. Uniform binding: each set's lights at an aligned offset,
+        // read through a dynamic offset; its range is the largest set (at least one light, so
+        // the shader's one-element array is backed even without lights).
+        if (fd.lights.empty()) fd.lights.emplace_back();
+        lights = vk::create_buffer_with(*ctx, fd.lights.data(), fd.lights.size() * light_size,
+                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        VkDeviceSize align = std::max<VkDeviceSize>(ctx->info.min_uniform_buffer_offset_alignment, 16);
+        // A split set is padded to a bucket size with copies of its last light whose colours are
+        // zero (contribution exactly 0, so the sum and the image are unchanged), so that sets of
+        // nearby sizes share one pipeline: fewer pipelines to compile, a few idle evaluations.
+        std::vector<std::vector<gpu::GlintLight>> packed_sets;
+        std::vector<std::vector<PunctualLight>> punctual_sets;
+        for (const auto& light_set : plan.sets) {
+            std::vector<gpu::GlintLight> packed;
+            std::vector<PunctualLight> subset;
+            for (uint32_t i : light_set) {
+                packed.push_back(fd.lights[i]);
+                subset.push_back(fd.punctual[i]);
+            }
+            if (split && !packed.empty()) {
+                size_t bucket = packed.size() <= 4 ? packed.size() : (packed.size() + 3) / 4 * 4;
+                gpu::GlintLight pad = packed.back();
+                pad.ambient = pad.diffuse = pad.specular = gpu::vec4(0.0f);
+                while (packed.size() < bucket) {
+                    packed.push_back(pad);
+                    subset.push_back(subset.back());
+                }
+            }
+            packed_sets.push_back(std::move(packed));
+            punctual_sets.push_back(std::move(subset));
+        }
+        VkDeviceSize set_range = light_size;
+        for (const auto& set : packed_sets) set_range = std::max<VkDeviceSize>(set_range, set.size() * light_size);
+        if (!lights_in_uniform) set_range = light_size;
+        VkDeviceSize set_stride = (set_range + align - 1) / align * align;
+        std::vector<gpu::GlintLight> set_lights(size_t(set_stride / light_size) * plan.sets.size());
+        for (size_t k = 0; k < packed_sets.size() && lights_in_uniform; ++k)
+            std::copy(packed_sets[k].begin(), packed_sets[k].end(), set_lights.begin() + k * size_t(set_stride / light_size));
+        light_sets = vk::create_buffer_with(*ctx, set_lights.data(), set_lights.size() * light_size,
+                                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+        materials = vk::create_buffer_with(*ctx, fd.materials.data(), fd.materials.size() * sizeof(gpu::GlintMaterial),
                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
         VK_CHECK(vkResetDescriptorPool(ctx->device, pool, 0));
@@ -265,12 +345,9 @@ struct Renderer::Impl {
         ai.descriptorSetCount = 1;
         ai.pSetLayouts = &set_layout;
         VK_CHECK(vkAllocateDescriptorSets(ctx->device, &ai, &set));
-        // The uniform binding sees as many lights as the shader's array holds (spec_values):
-        // all of them when they fit, else the first one (the shader then reads the storage buffer).
-        VkDeviceSize uniform_bytes = lights_in_uniform ? light_bytes : sizeof(gpu::GlintLight);
         VkDescriptorBufferInfo bi[kBindings] = {{lights.buffer, 0, VK_WHOLE_SIZE},
                                                 {materials.buffer, 0, VK_WHOLE_SIZE},
-                                                {lights.buffer, 0, uniform_bytes}};
+                                                {light_sets.buffer, 0, set_range}};
         VkWriteDescriptorSet w[kBindings]{};
         for (uint32_t i = 0; i < kBindings; ++i) {
             w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -282,20 +359,42 @@ struct Renderer::Impl {
         }
         vkUpdateDescriptorSets(ctx->device, kBindings, w, 0, nullptr);
 
-        key = make_variant_key(r, data->forms, t == Target::rgba32f, lights_in_uniform);
+        // A pipeline per light set's forms (sets with equal counts and forms share one).
         bool created = false;
-        pipeline = pipeline_for(key, &created);
+        std::vector<VkPipeline> set_pipelines;
+        for (size_t k = 0; k < packed_sets.size(); ++k) {
+            SceneForms forms =
+                split ? light_forms(packed_sets[k], count_kinds(punctual_sets[k]), fd.forms.tinted) : fd.forms;
+            key = make_variant_key(r, forms, t == Target::rgba32f, lights_in_uniform);
+            bool c = false;
+            set_pipelines.push_back(pipeline_for(key, &c));
+            created = created || c;
+        }
+        draws.clear();
+        for (size_t k = 0; k < plan.rects.size(); ++k) {
+            const LightRect& rect = plan.rects[k];
+            Draw d;
+            d.scissor = {{rect.x, rect.y}, {uint32_t(rect.width), uint32_t(rect.height)}};
+            d.pipeline = set_pipelines[rect.set];
+            d.light_offset = uint32_t(rect.set * set_stride);
+            d.first_index = rect_ranges[k].first;
+            d.index_count = rect_ranges[k].second;
+            if (d.index_count > 0) draws.push_back(d);
+        }
         ensure_targets({uint32_t(r.width), uint32_t(r.height)}, color_format(key), key.msaa4);
 
-        frame = data->frame;
+        frame = fd.frame;
         background = {{float(r.background.x), float(r.background.y), float(r.background.z), 1.0f}};
         target = t;
         prepared = true;
         stats = {};
         stats.prepare_ms = ms_since(t0);
-        stats.triangles = data->triangle_count;
-        stats.lights = data->forms.counts.total();
+        stats.triangles = fd.triangle_count;
+        stats.lights = fd.forms.counts.total();
         stats.pipeline_created = created;
+        stats.light_rects = uint32_t(plan.rects.size());
+        stats.pipelines_used = uint32_t(std::set<VkPipeline>(set_pipelines.begin(), set_pipelines.end()).size());
+        stats.lights_per_pixel = plan.lights_per_pixel_kept;
         return Ok{};
     }
 
@@ -339,22 +438,20 @@ struct Renderer::Impl {
         vkCmdBeginRendering(cmd, &ri);
 
         VkViewport vp{0, 0, float(targets.extent.width), float(targets.extent.height), 0.0f, 1.0f};
-        VkRect2D scissor{{0, 0}, targets.extent};
         vkCmdSetViewport(cmd, 0, 1, &vp);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-        if (draw_count > 0) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+        if (!draws.empty()) {
             vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(gpu::GlintFrame), &frame);
             VkDeviceSize offset = 0;
             vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.buffer, &offset);
-            if (indexed) {
-                vkCmdBindIndexBuffer(cmd, indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-                vkCmdDrawIndexed(cmd, draw_count, 1, 0, 0, 0);
-            } else {
-                vkCmdDraw(cmd, draw_count, 1, 0, 0);
-            }
+            vkCmdBindIndexBuffer(cmd, indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+        }
+        VkPipeline bound = VK_NULL_HANDLE;
+        for (const Draw& d : draws) {
+            if (d.pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = d.pipeline);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 1, &d.light_offset);
+            vkCmdSetScissor(cmd, 0, 1, &d.scissor);
+            vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, 0, 0);
         }
         vkCmdEndRendering(cmd);
         vk::record_readback(cmd, targets.color, targets.readback, targets.layout);

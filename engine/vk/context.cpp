@@ -97,6 +97,7 @@ DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
     info.max_push_constants_size = p.limits.maxPushConstantsSize;
     info.max_storage_buffer_range = p.limits.maxStorageBufferRange;
     info.max_uniform_buffer_range = p.limits.maxUniformBufferRange;
+    info.min_uniform_buffer_offset_alignment = p.limits.minUniformBufferOffsetAlignment;
     info.max_color_samples = p.limits.framebufferColorSampleCounts;
 
     uint32_t family = 0;

@@ -38,6 +38,7 @@ struct DeviceInfo {
     uint32_t max_push_constants_size = 0;
     uint32_t max_storage_buffer_range = 0;
     uint32_t max_uniform_buffer_range = 0;
+    uint64_t min_uniform_buffer_offset_alignment = 0;
     uint32_t max_color_samples = 0; // bitmask of VkSampleCountFlags for colour attachments
     bool chosen = false;
 };

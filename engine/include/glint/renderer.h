@@ -30,6 +30,9 @@ struct FrameStats {
     uint32_t triangles = 0;
     uint32_t lights = 0;     // punctual lights after area expansion
     bool pipeline_created = false; // this prepare built a new pipeline (else it came from the cache)
+    uint32_t light_rects = 1;      // draws the image is split into by light culling (1: none)
+    uint32_t pipelines_used = 1;   // pipeline variants a frame draws with
+    double lights_per_pixel = 0;   // light evaluations per pixel after culling (Phong), tile average
 };
 
 class Renderer {

@@ -49,6 +49,12 @@ struct RenderSettings {
     int msaa = 1;                     // 1 or 4
     bool srgb = false;                // encode sRGB on output (colours are linear otherwise)
     int area_samples = 0;             // > 0 overrides every area light's sample count
+    // Phong only. Per screen tile, skip the lights whose contribution there is exactly zero (spot
+    // cones, glTF ranges): the image stays byte-identical, frames get cheaper where lights are
+    // local. light_cutoff > 0 (in 1/255 of linear colour) also skips, per tile, the weakest lights
+    // whose bounded contributions add up to at most light_cutoff; no pixel then moves by more.
+    bool light_culling = true;
+    double light_cutoff = 0.0;
 };
 
 struct Material {

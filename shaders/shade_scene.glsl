@@ -3,14 +3,17 @@
 // variant's loops have fixed trip counts and a scene pays only for the light types it has:
 // lights are stored directional first, then point (including area samples), then spot.
 //
-// Why the first GLINT_SC_MASKED_LIGHTS lights are unrolled by hand (GLINT_SLOT below) instead of
-// left to the driver's loop unroller: on llvmpipe a light read at a constant offset of a uniform
-// buffer is one scalar load, while a read at a loop-dependent offset is a gather, and a storage
-// buffer read is a loop over the SIMD lanes with a bounds check each. Unrolled, every light's
-// offset, kind and form (range window, smooth spot) are constants, and the branches a light does
-// not take are gone before code generation. Drivers that unroll well lose nothing.
+// Why the loops are unrolled ([[unroll]]; the trip counts are specialization constants): on
+// llvmpipe a light read at a constant offset of a uniform buffer is one scalar load, while a read
+// at a loop-dependent offset is a gather, and a storage buffer read is a loop over the SIMD lanes
+// with a bounds check each. Unrolled, every light's offset, kind and form (range window, smooth
+// spot: the masks below, for the first GLINT_SC_MASKED_LIGHTS lights) are constants, and the
+// branches a light does not take are gone before code generation. (Unrolling by hand in the
+// source cost 10x the pipeline creation time for the same frames.)
 #ifndef GLINT_SHADE_SCENE_GLSL
 #define GLINT_SHADE_SCENE_GLSL
+
+#extension GL_EXT_control_flow_attributes : require
 
 #include "lighting.glsl"
 
@@ -63,34 +66,20 @@ vec3 glint_scene_light(uint i, uint kind, GlintMaterial m, vec3 P, vec3 N, vec3 
     return glint_light_form(l, kind, has_range, smooth_spot, m, P, N, V, BLINN, SPECULAR);
 }
 
-uint glint_kind_of(uint i) {
-    return i < DIRECTIONAL_COUNT ? GLINT_LIGHT_DIRECTIONAL
-                                 : (i < DIRECTIONAL_COUNT + POINT_COUNT ? GLINT_LIGHT_POINT : GLINT_LIGHT_SPOT);
-}
-
-#define GLINT_SLOT(i) \
-    if (i < GLINT_LIGHT_COUNT) c += glint_scene_light(i, glint_kind_of(i), m, P, N, V);
-
-// I = Ke + Ka*Ia_global + sum over the scene's lights in stored order, unclamped.
+// I = Ke + Ka*Ia_global + sum over the scene's lights in stored order, unclamped. One loop per
+// kind, so that the kind is a constant in each; [[unroll]] asks the driver to unroll them (their
+// trip counts are specialization constants), which makes every light's offset and form constant.
 vec3 glint_shade(GlintMaterial m, vec3 P, vec3 N) {
     vec3 V = glint_view_vector(P, N, frame.eye.xyz, frame.view_dir.xyz, INFINITE_VIEWER);
     vec3 c = glint_base(m, frame.global_ambient.rgb);
-    GLINT_SLOT(0u) GLINT_SLOT(1u) GLINT_SLOT(2u) GLINT_SLOT(3u) GLINT_SLOT(4u) GLINT_SLOT(5u) GLINT_SLOT(6u)
-    GLINT_SLOT(7u) GLINT_SLOT(8u) GLINT_SLOT(9u) GLINT_SLOT(10u) GLINT_SLOT(11u) GLINT_SLOT(12u) GLINT_SLOT(13u)
-    GLINT_SLOT(14u) GLINT_SLOT(15u) GLINT_SLOT(16u) GLINT_SLOT(17u) GLINT_SLOT(18u) GLINT_SLOT(19u)
-    GLINT_SLOT(20u) GLINT_SLOT(21u) GLINT_SLOT(22u) GLINT_SLOT(23u) GLINT_SLOT(24u) GLINT_SLOT(25u)
-    GLINT_SLOT(26u) GLINT_SLOT(27u) GLINT_SLOT(28u) GLINT_SLOT(29u) GLINT_SLOT(30u) GLINT_SLOT(31u)
-    // The rest, one loop per kind so that the kind stays a constant.
-    for (uint i = max(GLINT_SC_MASKED_LIGHTS, 0u); i < DIRECTIONAL_COUNT; ++i)
+    [[unroll]] for (uint i = 0u; i < DIRECTIONAL_COUNT; ++i)
         c += glint_scene_light(i, GLINT_LIGHT_DIRECTIONAL, m, P, N, V);
-    for (uint i = max(GLINT_SC_MASKED_LIGHTS, DIRECTIONAL_COUNT); i < DIRECTIONAL_COUNT + POINT_COUNT; ++i)
+    [[unroll]] for (uint i = DIRECTIONAL_COUNT; i < DIRECTIONAL_COUNT + POINT_COUNT; ++i)
         c += glint_scene_light(i, GLINT_LIGHT_POINT, m, P, N, V);
-    for (uint i = max(GLINT_SC_MASKED_LIGHTS, DIRECTIONAL_COUNT + POINT_COUNT); i < GLINT_LIGHT_COUNT; ++i)
+    [[unroll]] for (uint i = DIRECTIONAL_COUNT + POINT_COUNT; i < GLINT_LIGHT_COUNT; ++i)
         c += glint_scene_light(i, GLINT_LIGHT_SPOT, m, P, N, V);
     return c;
 }
-
-#undef GLINT_SLOT
 
 // Per-vertex colour as stored for interpolation (GL clamps here; glint by default does not).
 vec3 glint_vertex_color(vec3 c) {

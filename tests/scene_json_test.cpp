@@ -70,7 +70,8 @@ TEST(SceneJson, ParsesIssueExampleWithExactValues) {
       "image": {"width": 640, "height": 480, "background": [0.05,0.05,0.08]},
       "render": {"shading": "gouraud", "specular": "blinn", "viewer": "infinite", "msaa": 4,
                  "two_sided": true, "flat_convention": "provoking", "gouraud_specular": false,
-                 "clamp_vertex_colors": true, "area_samples": 12, "srgb": true},
+                 "clamp_vertex_colors": true, "area_samples": 12, "srgb": true, "light_culling": false,
+                 "light_cutoff": 1.5},
       "ambient": [0.2,0.2,0.2],
       "materials": {"red": {"ka": [0.3,0.08,0.06], "kd": [0.8,0.2,0.15], "ks": [0.6,0.6,0.6], "ke": 0.1, "shininess": 40}},
       "objects": [
@@ -106,6 +107,8 @@ TEST(SceneJson, ParsesIssueExampleWithExactValues) {
     EXPECT_TRUE(s.render.clamp_vertex_colors);
     EXPECT_EQ(s.render.area_samples, 12);
     EXPECT_TRUE(s.render.srgb);
+    EXPECT_FALSE(s.render.light_culling);
+    EXPECT_EQ(s.render.light_cutoff, 1.5);
     expect_vec3(s.global_ambient, dvec3(0.2));
 
     ASSERT_EQ(s.materials.size(), 1u);
@@ -453,6 +456,7 @@ TEST(SceneJson, RejectsNonBooleanFlags) {
                          "render.two_sided: expected true or false, got 1"));
     EXPECT_TRUE(Contains(error_of(scene_with(R"(, "render": {"srgb": "yes"})")),
                          "render.srgb: expected true or false, got \"yes\""));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "render": {"light_cutoff": -1})")), "render.light_cutoff"));
 }
 
 TEST(SceneJson, RejectsAreaSamplesOverrideOutOfRange) {

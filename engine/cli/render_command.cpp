@@ -226,8 +226,13 @@ int run_render(const std::vector<std::string>& argv) {
         j["frames"] = benchmark_frames;
         j["median_ms"] = median;
         j["min_ms"] = sorted.front();
-        j["startup"] = {{"device_ms", create_ms}, {"prepare_ms", stats.prepare_ms},
-                        {"first_frame_ms", stats.draw_ms}, {"write_ms", write_ms}};
+        StartupStats st = r.startup();
+        // first_frame_ms includes lavapipe's JIT of the pipelines on their first draw; the warm
+        // frames' median is the rest of it.
+        j["startup"] = {{"device_ms", create_ms},         {"instance_ms", st.instance_ms},
+                        {"enumerate_ms", st.enumerate_ms}, {"vk_device_ms", st.device_ms},
+                        {"prepare_ms", stats.prepare_ms},  {"first_frame_ms", stats.draw_ms},
+                        {"jit_estimate_ms", std::max(0.0, stats.draw_ms - median)}, {"write_ms", write_ms}};
         std::printf("%s\n", j.dump().c_str());
     }
     if (!quiet && benchmark_frames == 0) {

@@ -166,6 +166,8 @@ void parse_render(const Json* j, RenderSettings& render, const SceneDefaults& de
     if (auto v = r.boolean("clamp_vertex_colors")) render.clamp_vertex_colors = *v;
     if (auto v = r.integer("area_samples", 0, max_samples_per_light)) render.area_samples = *v;
     if (auto v = r.boolean("srgb")) render.srgb = *v;
+    if (auto v = r.boolean("light_culling")) render.light_culling = *v;
+    if (auto v = r.number("light_cutoff", {0, 255})) render.light_cutoff = *v;
     r.finish();
 }
 

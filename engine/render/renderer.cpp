@@ -518,6 +518,7 @@ Result<ImageF> Renderer::render_float(const Scene& scene) {
 }
 
 const FrameStats& Renderer::stats() const { return impl_->stats; }
+StartupStats Renderer::startup() const { return {impl_->ctx->instance_ms, impl_->ctx->enumerate_ms, impl_->ctx->device_ms}; }
 const DeviceInfo& Renderer::device() const { return impl_->ctx->info; }
 uint32_t Renderer::validation_messages() const { return impl_->ctx->validation_messages.load(); }
 size_t Renderer::pipeline_count() const { return impl_->pipelines.size(); }

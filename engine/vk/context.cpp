@@ -3,6 +3,7 @@
 #include "vk/check.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -256,9 +257,14 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
         if (const char* manifest = lavapipe_manifest()) setenv("VK_DRIVER_FILES", manifest, 0);
     auto ctx = std::make_unique<Context>();
     ctx->validation = options.validation || env_flag("GLINT_VALIDATION");
+    using Clock = std::chrono::steady_clock;
+    auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    auto t0 = Clock::now();
     auto instance = make_instance(ctx->validation);
     if (!instance) return instance.error();
     ctx->instance = *instance;
+    auto t1 = Clock::now();
+    ctx->instance_ms = ms(t0, t1);
 
     if (ctx->validation) {
         VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
@@ -282,6 +288,8 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
     vkGetPhysicalDeviceProperties(ctx->physical, &ctx->properties);
     vkGetPhysicalDeviceMemoryProperties(ctx->physical, &ctx->memory);
     has_graphics_queue(ctx->physical, &ctx->queue_family);
+    auto t2 = Clock::now();
+    ctx->enumerate_ms = ms(t1, t2);
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -306,6 +314,7 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
     VkResult r = vkCreateDevice(ctx->physical, &di, nullptr, &ctx->device);
     if (r != VK_SUCCESS) return runtime_error("cannot create a Vulkan device on " + ctx->info.name + ": " + result_name(r));
     vkGetDeviceQueue(ctx->device, ctx->queue_family, 0, &ctx->queue);
+    ctx->device_ms = ms(t2, Clock::now());
     pin_driver_modules_for_sanitizers();
 
     VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};

@@ -28,6 +28,10 @@ struct Context {
     DeviceInfo info;
     std::vector<DeviceInfo> all_devices;
     bool validation = false;
+    // Where create_context's time went (ms): vkCreateInstance (the loader reads manifests and loads
+    // the driver), vkEnumeratePhysicalDevices + properties (lavapipe creates its llvmpipe screen,
+    // LLVM included), vkCreateDevice (queues, worker threads).
+    double instance_ms = 0, enumerate_ms = 0, device_ms = 0;
     // Validation messages of warning or error severity seen so far (each also printed to stderr).
     std::atomic<uint32_t> validation_messages{0};
 

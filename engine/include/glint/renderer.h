@@ -35,6 +35,13 @@ struct FrameStats {
     double lights_per_pixel = 0;   // light evaluations per pixel after culling (Phong), tile average
 };
 
+// Where Renderer::create's time went, in ms (see vk/context.h for what each step does).
+struct StartupStats {
+    double instance_ms = 0;  // vkCreateInstance
+    double enumerate_ms = 0; // vkEnumeratePhysicalDevices and device properties
+    double device_ms = 0;    // vkCreateDevice
+};
+
 class Renderer {
 public:
     static Result<std::unique_ptr<Renderer>> create(const RendererOptions& options);
@@ -54,6 +61,7 @@ public:
     Result<ImageF> draw_float();
 
     const FrameStats& stats() const;
+    StartupStats startup() const;
     const DeviceInfo& device() const;
     // Validation messages (warnings and errors) seen so far; tests require 0.
     uint32_t validation_messages() const;

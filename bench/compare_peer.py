@@ -37,7 +37,10 @@ import tempfile
 import time
 import zlib
 
-DEFAULT_SCENES = ["scenes/bench_sphere.json", "scenes/showcase.json"]
+DEFAULT_SCENES = ["scenes/bench_sphere.json", "scenes/showcase.json", "scenes/many_lights.json"]
+# Scenes that fixed-function GL cannot draw (many_lights: glTF range windows) are compared in
+# Phong against the GL 2 per-pixel program only.
+PHONG_ONLY = {"many_lights.json"}
 # (glint shading, peer shading): the pairs the targets talk about.
 FRAME_PAIRS = [("flat", "flat"), ("gouraud", "gouraud"), ("phong", "phong"), ("phong", "gouraud")]
 # One rep's processes, glint and peer alternating.
@@ -183,7 +186,10 @@ def main():
             for rep in range(args.reps):
                 # glint and peer alternate; odd reps run the sequence backwards so that drift
                 # (thermal, page cache) does not favour one side.
-                order = FRAME_RUNS if rep % 2 == 0 else FRAME_RUNS[::-1]
+                runs = FRAME_RUNS
+                if os.path.basename(scene) in PHONG_ONLY:
+                    runs = [r for r in FRAME_RUNS if r[1] == "phong"]
+                order = runs if rep % 2 == 0 else runs[::-1]
                 for side, shading in order:
                     exe = frames if side == "glint" else peer
                     j = frame_json([exe, scene, "--shading", shading, "--size", f"{size}x{size}",
@@ -193,6 +199,8 @@ def main():
                     res[(side, "meta")] = j
                     devices[side] = j["device"]
             for g_shading, p_shading in FRAME_PAIRS:
+                if (g_shading, p_shading) != ("phong", "phong") and os.path.basename(scene) in PHONG_ONLY:
+                    continue
                 g = statistics.median(res[("glint", g_shading)])
                 p = statistics.median(res[("peer", p_shading)])
                 gc = statistics.median(res[("glint", g_shading, "cpu")])
@@ -206,6 +214,8 @@ def main():
     ps = args.png_size
     for scene in args.scenes:
         for shading in ("flat", "gouraud", "phong"):
+            if shading != "phong" and os.path.basename(scene) in PHONG_ONLY:
+                continue
             name = os.path.splitext(os.path.basename(scene))[0]
             g_png = os.path.join(tmp, f"{name}.{shading}.glint.png")
             p_png = os.path.join(tmp, f"{name}.{shading}.peer.png")

@@ -77,9 +77,10 @@ std::vector<std::string> compat_differences(const glint::Scene& s, const glint::
     for (size_t i = 0; i < s.lights.size(); ++i) {
         const glint::Light& l = s.lights[i];
         std::string at = "lights[" + std::to_string(i) + "]";
-        if (l.range > 0 && l.type != glint::LightType::directional) d.push_back(at + ".range: GL has no range window");
-        if (l.type == glint::LightType::spot && l.spot_form == glint::SpotForm::smooth)
-            d.push_back(at + ": smooth spot cone: GL has only cutoff/exponent");
+        if (fixed_function && l.range > 0 && l.type != glint::LightType::directional)
+            d.push_back(at + ".range: GL fixed-function has no range window");
+        if (fixed_function && l.type == glint::LightType::spot && l.spot_form == glint::SpotForm::smooth)
+            d.push_back(at + ": smooth spot cone: GL fixed-function has only cutoff/exponent");
         if (fixed_function && l.type == glint::LightType::spot && l.spot_form == glint::SpotForm::gl &&
             l.exponent > kGlMaxExponent)
             d.push_back(at + ".exponent > 128: GL's limit (clamped)");
@@ -259,6 +260,8 @@ void setup_program(Peer& p) {
         glUniform4f(glGetUniformLocation(prog, ("u_spot" + k).c_str()), float(l.direction.x), float(l.direction.y),
                     float(l.direction.z), float(l.cos_cutoff));
         glUniform1f(glGetUniformLocation(prog, ("u_spot_exp" + k).c_str()), float(l.exponent));
+        glUniform1f(glGetUniformLocation(prog, ("u_range" + k).c_str()), float(l.range));
+        glUniform2f(glGetUniformLocation(prog, ("u_smooth" + k).c_str()), float(l.smooth_scale), float(l.smooth_offset));
     }
 }
 

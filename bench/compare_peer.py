@@ -150,6 +150,8 @@ def main():
     ap.add_argument("--lp-threads", type=int, default=os.cpu_count(),
                     help="LP_NUM_THREADS for both programs (default: one per CPU)")
     ap.add_argument("--markdown", help="also write the tables to this file")
+    ap.add_argument("--baseline", help="an older glint_frames binary: also timed, interleaved, and reported as "
+                                       "new / baseline per mode (a change's before and after in one run)")
     ap.add_argument("--keep", action="store_true", help="keep the temporary folder with both programs' PNGs")
     args = ap.parse_args()
 
@@ -168,6 +170,10 @@ def main():
         shutil.copy2(exe, copy)
         snapshot.append(copy)
     glint, frames, peer = snapshot
+    base = None
+    if args.baseline:
+        base = os.path.join(tmp, "glint_frames_baseline")
+        shutil.copy2(args.baseline, base)
     env = dict(os.environ, LP_NUM_THREADS=str(args.lp_threads))
     cold_env = dict(env, MESA_SHADER_CACHE_DISABLE="true")
     sizes = [int(s) for s in args.sizes.split(",")]
@@ -179,7 +185,7 @@ def main():
 
     devices = {}
     # 1. Warm frame time. Per (scene, size) and rep: glint and peer alternate, one process each.
-    frame_rows = []
+    frame_rows, base_rows = [], []
     for scene in args.scenes:
         for size in sizes:
             res = {}
@@ -187,15 +193,17 @@ def main():
                 # glint and peer alternate; odd reps run the sequence backwards so that drift
                 # (thermal, page cache) does not favour one side.
                 runs = FRAME_RUNS
+                if base:
+                    runs = runs + [("base", sh) for sh in ("flat", "gouraud", "phong")]
                 if os.path.basename(scene) in PHONG_ONLY:
                     runs = [r for r in FRAME_RUNS if r[1] == "phong"]
                 order = runs if rep % 2 == 0 else runs[::-1]
                 for side, shading in order:
-                    exe = frames if side == "glint" else peer
+                    exe = {"glint": frames, "peer": peer, "base": base}[side]
                     j = frame_json([exe, scene, "--shading", shading, "--size", f"{size}x{size}",
                                     "--frames", str(args.frames)], env)
                     res.setdefault((side, shading), []).append(j["median_ms"])
-                    res.setdefault((side, shading, "cpu"), []).append(j["cpu_ms"])
+                    res.setdefault((side, shading, "cpu"), []).append(j.get("cpu_ms", float("nan")))
                     res[(side, "meta")] = j
                     devices[side] = j["device"]
             for g_shading, p_shading in FRAME_PAIRS:
@@ -207,6 +215,10 @@ def main():
                 pc = statistics.median(res[("peer", p_shading, "cpu")])
                 meta = res[("peer", "meta")]
                 frame_rows.append((scene, size, g_shading, p_shading, g, p, gc, pc, meta))
+            for sh in ("flat", "gouraud", "phong"):
+                if base and ("base", sh) in res:
+                    base_rows.append((scene, size, sh, statistics.median(res[("glint", sh)]),
+                                      statistics.median(res[("base", sh)]), statistics.median(res[("peer", sh)])))
             print(f"  measured {scene} {size}x{size}", file=sys.stderr, flush=True)
 
     # 2. Start-to-PNG, whole processes, and 3. the picture check from the same PNGs.
@@ -263,6 +275,15 @@ def main():
         label = f"{os.path.basename(scene)} ({meta['triangles']} tris, {meta['lights']} lights)"
         emit(f"| {label} | {size}² | {gs} | {PEER_NAMES[pshad]} | {fmt_ms(g)} | {fmt_ms(p)} | {g / p:.2f} | "
              f"{gc / pc:.2f} |")
+    if base_rows:
+        emit()
+        emit(f"### This build against the baseline (`{args.baseline}`), same run (warm frame ms, medians)")
+        emit()
+        emit("| scene | size | mode | baseline ms | new ms | new/baseline | baseline/peer | new/peer |")
+        emit("|---|---|---|---:|---:|---:|---:|---:|")
+        for scene, size, sh, g, b, p in base_rows:
+            emit(f"| {os.path.basename(scene)} | {size}² | {sh} | {fmt_ms(b)} | {fmt_ms(g)} | {g / b:.2f} | "
+                 f"{b / p:.2f} | {g / p:.2f} |")
     emit()
     emit(f"### Process start-to-PNG ({ps}², ms, whole process, median over {args.reps})")
     emit()

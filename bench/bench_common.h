@@ -31,6 +31,13 @@ inline double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
+// GLINT_BENCH_DEFAULT_HEAP=1 leaves glibc's allocator as it comes, to measure what
+// glint::keep_heap_resident() is worth (docs/benchmarks.md).
+inline bool default_heap() {
+    const char* v = std::getenv("GLINT_BENCH_DEFAULT_HEAP");
+    return v && *v && std::string(v) != "0";
+}
+
 // CPU time of the whole process (every thread: llvmpipe's raster threads included), in ms. On a
 // shared machine a frame's CPU time is steadier than its wall time, which waits for the cores.
 inline double process_cpu_ms() {

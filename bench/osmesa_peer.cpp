@@ -342,7 +342,7 @@ glint::Image8 to_image(const glint::Scene& s, const std::vector<uint8_t>& pixels
 
 int main(int argc, char** argv) {
     auto t_start = bench::Clock::now();
-    glint::keep_heap_resident(); // Mesa's per-draw vertex buffers stay mapped between frames
+    if (!bench::default_heap()) glint::keep_heap_resident(); // Mesa's per-draw vertex buffers stay mapped between frames
     bench::Args args = bench::parse_args(argc, argv);
     glint::Scene scene = bench::load_scene_or_exit(kProgram, args);
     glint::WorldMesh world = glint::build_world(scene);

@@ -670,16 +670,16 @@ TEST_F(ImageIo, atomicWriteIntoMissingDirectoryFailsCleanly) {
     EXPECT_TRUE(listing().empty());
 }
 
-TEST_F(ImageIo, atomicWriteFailingRenameRemovesTemporary) {
-    // The target is a non-empty directory: the temporary is written in full, the rename fails,
-    // and the temporary must go while the directory stays as it was.
+TEST_F(ImageIo, atomicWriteRefusesDirectoryAndLeavesNoTemporary) {
+    // The target is a non-empty directory: refused before anything is written (only regular
+    // files are replaced), and the directory stays as it was.
     const fs::path target = dir_ / "occupied";
     fs::create_directories(target / "inside");
     const std::string text = "payload";
     Status s = write_file_atomic(target, text.data(), text.size());
     ASSERT_FALSE(s.ok());
-    EXPECT_EQ(s.error().kind, ErrorKind::runtime);
-    EXPECT_TRUE(contains(s.error().message, "cannot write " + target.string() + ": "));
+    EXPECT_EQ(s.error().kind, ErrorKind::input);
+    EXPECT_TRUE(contains(s.error().message, "cannot write " + target.string() + ": it is a directory"));
     EXPECT_EQ(listing(), std::vector<std::string>{"occupied"});
     EXPECT_TRUE(fs::is_directory(target / "inside"));
 }

@@ -154,6 +154,16 @@ Comparison compare(const std::string& name, const fs::path& a, const fs::path& b
         c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return c;
     };
+    // Sizes from the headers first: two images that cannot match are told apart without decoding
+    // either (a 1 MB PNG may declare 16384x16384).
+    Result<ImageHeader> ha = read_image_header(a);
+    if (!ha) return done(DiffCode::unreadable, ha.error().message);
+    Result<ImageHeader> hb = read_image_header(b);
+    if (!hb) return done(DiffCode::unreadable, hb.error().message);
+    if (ha->width != hb->width || ha->height != hb->height)
+        return done(DiffCode::mismatch, "sizes differ: " + a.string() + " is " + std::to_string(ha->width) + "x" +
+                                            std::to_string(ha->height) + ", " + b.string() + " is " +
+                                            std::to_string(hb->width) + "x" + std::to_string(hb->height));
     Result<ImageF> ea = read_image(a);
     if (!ea) return done(DiffCode::unreadable, ea.error().message);
     Result<ImageF> eb = read_image(b);

@@ -9,6 +9,8 @@
 
 #include "io/image_io.h"
 
+#include "io/output_file.h"
+
 #include <png.h>
 
 #include <algorithm>
@@ -34,11 +36,17 @@ namespace glint {
 
 namespace {
 
-// Limits for untrusted input. 32768 per side covers any render target we make; 2^28 pixels
-// bounds the float RGBA result at 4 GiB. Files over 1 GiB are refused before reading.
+// Limits for untrusted input, checked from the header before any decoding. 32768 per side covers
+// any render target we make; 2^27 pixels bound the decoded float RGBA image (16 bytes a pixel) at
+// 2 GiB, the same budget the fuzzers enforce (-malloc_limit_mb=2048), so no header can make a
+// reader allocate more. 16384 x 8192 is the largest square-ish image that passes. Files over
+// 1 GiB are refused before reading.
 constexpr uint64_t max_dimension = 32768;
-constexpr uint64_t max_pixels = uint64_t(1) << 28;
+constexpr uint64_t max_pixels = uint64_t(1) << 27;
 constexpr uint64_t max_file_bytes = uint64_t(1) << 30;
+
+// How much of a file read_image_header reads: a PNG signature and IHDR, or a PFM header.
+constexpr size_t max_header_bytes = 4096;
 
 std::string errno_text(int err) { return std::strerror(err); }
 
@@ -279,7 +287,7 @@ Result<ImageF> read_png(const std::filesystem::path& path, const std::vector<uin
 
 // Encodes into ctx.encoded. RGBA8, no interlace, no tIME or text chunks: the same image and level
 // give the same bytes on every run.
-bool encode_png(PngContext& ctx, const Image8& image, int level) {
+bool encode_png_into(PngContext& ctx, const Image8& image, int level) {
     ctx.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ctx, png_error_fn, png_warning_fn);
     if (ctx.png)
         ctx.info = png_create_info_struct(ctx.png);
@@ -370,6 +378,10 @@ Result<PfmHeader> parse_pfm_header(const std::filesystem::path& path,
     // applied, as with most readers: values come back as stored.
     h.little_endian = scale < 0.0;
     h.payload_offset = pos + 1; // exactly one whitespace character ends the header
+    // read_image_header sees only the first max_header_bytes: a longer header (only padding can
+    // make one) is refused by both, so they agree.
+    if (h.payload_offset > max_header_bytes)
+        return bad("longer than " + std::to_string(max_header_bytes) + " bytes");
 
     if (Status s = check_dimensions(path, h.width, h.height); !s)
         return s.error();
@@ -423,13 +435,12 @@ Result<ImageF> read_pfm(const std::filesystem::path& path, const std::vector<uin
     return image;
 }
 
-Status check_writable_image(const std::filesystem::path& path, int width, int height, size_t size) {
+// The pixel buffer's shape; the message is completed by the caller ("cannot write <path>: ...").
+Status check_image_buffer(int width, int height, size_t size) {
     if (width <= 0 || height <= 0)
-        return input_error("cannot write " + path.string() + ": image is empty (" +
-                           std::to_string(width) + "x" + std::to_string(height) + ")");
+        return input_error("image is empty (" + std::to_string(width) + "x" + std::to_string(height) + ")");
     if (size != size_t(width) * size_t(height) * 4)
-        return input_error("cannot write " + path.string() + ": pixel buffer holds " +
-                           std::to_string(size) + " values, expected width*height*4");
+        return input_error("pixel buffer holds " + std::to_string(size) + " values, expected width*height*4");
     return Ok{};
 }
 
@@ -441,29 +452,35 @@ std::string lowercase(std::string s) {
 
 } // namespace
 
-Status write_png(const std::filesystem::path& path, const Image8& image, int compression_level) {
-    if (Status s = check_writable_image(path, image.width, image.height, image.rgba.size()); !s)
-        return s;
+Result<std::vector<uint8_t>> encode_png(const Image8& image, int compression_level) {
+    if (Status s = check_image_buffer(image.width, image.height, image.rgba.size()); !s)
+        return s.error();
     if (compression_level < 0 || compression_level > 9)
-        return input_error("cannot write " + path.string() + ": PNG compression level must be in [0, 9], got " +
-                           std::to_string(compression_level));
+        return input_error("PNG compression level must be in [0, 9], got " + std::to_string(compression_level));
     PngContext ctx;
     bool ok = false;
     try {
-        ok = encode_png(ctx, image, compression_level);
+        ok = encode_png_into(ctx, image, compression_level);
     } catch (const std::bad_alloc&) {
         png_destroy_write_struct(&ctx.png, &ctx.info);
-        return runtime_error("cannot write " + path.string() + ": out of memory");
+        return runtime_error("out of memory while encoding PNG");
     }
     png_destroy_write_struct(&ctx.png, &ctx.info);
     if (!ok)
-        return runtime_error("cannot write " + path.string() + ": PNG encoder failed (" + ctx.message + ")");
-    return write_file_atomic(path, ctx.encoded.data(), ctx.encoded.size());
+        return runtime_error(std::string("PNG encoder failed (") + ctx.message + ")");
+    return std::move(ctx.encoded);
+}
+
+Status write_png(const std::filesystem::path& path, const Image8& image, int compression_level) {
+    Result<std::vector<uint8_t>> encoded = encode_png(image, compression_level);
+    if (!encoded)
+        return Error{encoded.error().kind, "cannot write " + path.string() + ": " + encoded.error().message};
+    return write_file_atomic(path, encoded->data(), encoded->size());
 }
 
 Status write_pfm(const std::filesystem::path& path, const ImageF& image) {
-    if (Status s = check_writable_image(path, image.width, image.height, image.rgba.size()); !s)
-        return s;
+    if (Status s = check_image_buffer(image.width, image.height, image.rgba.size()); !s)
+        return input_error("cannot write " + path.string() + ": " + s.error().message);
     // Scale -1.0: little-endian, unit scale. The header is fixed text so the bytes are
     // reproducible.
     const std::string header =
@@ -491,7 +508,60 @@ Status write_image(const std::filesystem::path& path, const ImageF& image, bool 
                        path.extension().string() + "' (supported: .png, .pfm)");
 }
 
+Result<ImageHeader> read_image_header(const std::filesystem::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        const int err = errno;
+        std::string message = "cannot read " + path.string() + ": " + errno_text(err);
+        if (err == ENOENT || err == ENOTDIR)
+            return input_error(std::move(message));
+        return runtime_error(std::move(message));
+    }
+    std::vector<uint8_t> b(max_header_bytes);
+    size_t got = 0;
+    while (got < b.size()) {
+        const ssize_t n = ::read(fd, b.data() + got, b.size() - got);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0) {
+            const int err = errno;
+            ::close(fd);
+            std::string message = "cannot read " + path.string() + ": " + errno_text(err);
+            if (err == EISDIR)
+                return input_error(std::move(message));
+            return runtime_error(std::move(message));
+        }
+        if (n == 0)
+            break;
+        got += size_t(n);
+    }
+    ::close(fd);
+    b.resize(got);
+    if (b.size() >= 8 && png_sig_cmp(b.data(), 0, 8) == 0) {
+        // IHDR must be the first chunk: length 13, then width and height, big-endian.
+        if (b.size() < 24 || std::memcmp(b.data() + 12, "IHDR", 4) != 0)
+            return input_error(path.string() + ": invalid PNG file (the first chunk is not IHDR)");
+        auto be32 = [&](size_t at) {
+            return uint64_t(b[at]) << 24 | uint64_t(b[at + 1]) << 16 | uint64_t(b[at + 2]) << 8 | uint64_t(b[at + 3]);
+        };
+        if (Status s = check_dimensions(path, be32(16), be32(20)); !s)
+            return s.error();
+        return ImageHeader{int(be32(16)), int(be32(20))};
+    }
+    if (b.size() >= 2 && b[0] == 'P' && (b[1] == 'F' || b[1] == 'f')) {
+        Result<PfmHeader> h = parse_pfm_header(path, b);
+        if (!h)
+            return h.error();
+        return ImageHeader{int(h->width), int(h->height)};
+    }
+    return input_error(path.string() + ": unsupported image format (expected a PNG or PFM file)");
+}
+
 Result<ImageF> read_image(const std::filesystem::path& path) {
+    // The header first, from the first few KiB: a file that declares a size beyond the limits is
+    // refused before the rest of it is read or any of it decoded.
+    if (Result<ImageHeader> h = read_image_header(path); !h)
+        return h.error();
     Result<std::vector<uint8_t>> bytes = read_file_limited(path);
     if (!bytes)
         return bytes.error();
@@ -513,52 +583,6 @@ Result<ImageF> read_image(const std::filesystem::path& path) {
     if (b.size() >= 2 && b[0] == 'P' && (b[1] == 'F' || b[1] == 'f'))
         return read_pfm(path, b);
     return input_error(path.string() + ": unsupported image format (expected a PNG or PFM file)");
-}
-
-Status write_file_atomic(const std::filesystem::path& path, const void* data, size_t size) {
-    const std::string target = path.string();
-    if (!path.has_filename())
-        return input_error("cannot write " + target + ": not a file name");
-    // The temporary sits next to the target so the rename stays within one file system (and so
-    // is atomic); pid + counter keep concurrent writers, threads or processes, apart.
-    static std::atomic<unsigned long> counter{0};
-    std::filesystem::path temp = path;
-    temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
-
-    auto fail = [&](int err) {
-        return runtime_error("cannot write " + target + ": " + errno_text(err));
-    };
-    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0)
-        return fail(errno);
-    const uint8_t* p = static_cast<const uint8_t*>(data);
-    size_t left = size;
-    while (left > 0) {
-        const ssize_t n = ::write(fd, p, left);
-        if (n < 0) {
-            if (errno == EINTR)
-                continue;
-            const int err = errno;
-            ::close(fd);
-            ::unlink(temp.c_str());
-            return fail(err);
-        }
-        p += n;
-        left -= size_t(n);
-    }
-    // close() can report a deferred write error (e.g. NFS, quota): the data is not known to be
-    // written, so do not rename.
-    if (::close(fd) != 0) {
-        const int err = errno;
-        ::unlink(temp.c_str());
-        return fail(err);
-    }
-    if (::rename(temp.c_str(), path.c_str()) != 0) {
-        const int err = errno;
-        ::unlink(temp.c_str());
-        return fail(err);
-    }
-    return Ok{};
 }
 
 } // namespace glint

@@ -5,7 +5,11 @@
 #include <glint/image.h>
 #include <glint/result.h>
 
+#include "io/output_file.h" // write_file_atomic, which every writer here goes through
+
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 namespace glint {
 
@@ -21,7 +25,16 @@ Status write_image(const std::filesystem::path& path, const ImageF& image, bool 
 // sizes are checked before allocation. Errors name the file.
 Result<ImageF> read_image(const std::filesystem::path& path);
 
-// Writes bytes to path atomically (temporary + rename). Errors name the file.
-Status write_file_atomic(const std::filesystem::path& path, const void* data, size_t size);
+// The size an image file declares, from its first few KiB only (PNG IHDR, PFM header), checked
+// against the same limits as read_image: at most 32768 per side and 2^27 pixels (a 2 GiB float
+// RGBA decode). Lets a caller refuse two images that cannot match before decoding either.
+struct ImageHeader {
+    int width = 0;
+    int height = 0;
+};
+Result<ImageHeader> read_image_header(const std::filesystem::path& path);
+
+// The PNG bytes write_png would write (RGBA8, deterministic), in memory.
+Result<std::vector<uint8_t>> encode_png(const Image8& image, int compression_level = 6);
 
 } // namespace glint

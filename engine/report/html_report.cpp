@@ -4,15 +4,12 @@
 #include "report/heatmap.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <sstream>
 
-#include <unistd.h>
 
 namespace glint {
 
@@ -193,19 +190,8 @@ std::string base64(const uint8_t* data, size_t size) {
 }
 
 Result<std::vector<uint8_t>> png_bytes(const Image8& image) {
-    static std::atomic<unsigned> counter{0};
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::path tmp = fs::temp_directory_path(ec);
-    if (ec) tmp = "/tmp";
-    tmp /= "glint-png-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".png";
-    if (Status s = write_png(tmp, image, 6); !s) return s.error();
-    std::ifstream in(tmp, std::ios::binary);
-    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
-    fs::remove(tmp, ec);
-    if (bytes.empty()) return runtime_error("cannot read back the temporary PNG " + tmp.string());
-    return bytes;
+    // In memory: no temporary file in /tmp to leave behind or to race on.
+    return encode_png(image, 6);
 }
 
 std::string html_report(std::vector<ReportEntry> entries, const std::string& title) {

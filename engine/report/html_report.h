@@ -47,8 +47,7 @@ std::string html_report(std::vector<ReportEntry> entries, const std::string& tit
 // RFC 4648 base64 with padding.
 std::string base64(const uint8_t* data, size_t size);
 
-// Encodes an 8-bit image as PNG bytes (through a temporary file, because image_io offers only
-// file writers; the file is removed afterwards).
+// Encodes an 8-bit image as PNG bytes (io/image_io's encode_png, compression level 6).
 Result<std::vector<uint8_t>> png_bytes(const Image8& image);
 
 } // namespace glint

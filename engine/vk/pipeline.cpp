@@ -1,5 +1,6 @@
 #include "vk/pipeline.h"
 
+#include "io/output_file.h"
 #include "vk/check.h"
 
 #include <cstdio>
@@ -158,13 +159,8 @@ PipelineCache::~PipelineCache() {
             if (vkGetPipelineCacheData(ctx_.device, cache_, &size, data.data()) == VK_SUCCESS) {
                 std::error_code ec;
                 std::filesystem::create_directories(file_.parent_path(), ec);
-                std::filesystem::path tmp = file_;
-                tmp += ".tmp";
-                std::ofstream out(tmp, std::ios::binary);
-                out.write(data.data(), std::streamsize(size));
-                out.close();
-                if (out) std::filesystem::rename(tmp, file_, ec);
-                else std::filesystem::remove(tmp, ec);
+                // A cache that cannot be saved is only slower next time: the status is dropped.
+                (void)write_file_atomic(file_, data.data(), size);
             }
         }
     }

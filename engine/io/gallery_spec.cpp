@@ -13,18 +13,25 @@ namespace glint {
 using namespace json_io;
 
 Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
+    // A gallery lists a few dozen scenes; 16 MiB is far beyond any real one and bounds what a
+    // hostile file can make us read.
+    constexpr uintmax_t max_file_bytes = uintmax_t(16) << 20;
+    std::error_code ec;
+    std::filesystem::file_status status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) return input_error(path.string() + ": cannot open the gallery file: no such file");
+    if (!std::filesystem::is_regular_file(status)) return input_error(path.string() + ": cannot open the gallery file: not a regular file");
+    if (uintmax_t size = std::filesystem::file_size(path, ec); !ec && size > max_file_bytes)
+        return input_error(path.string() + ": the gallery file is " + std::to_string(size) + " bytes, at most " +
+                           std::to_string(max_file_bytes));
     std::ifstream in(path, std::ios::binary);
     if (!in) return input_error(path.string() + ": cannot read the gallery file");
     std::stringstream text;
     text << in.rdbuf();
     GallerySpec spec;
     try {
-        Json j;
-        try {
-            j = Json::parse(text.str());
-        } catch (const nlohmann::json::parse_error& e) {
-            return input_error(path.string() + ": invalid JSON: " + e.what());
-        }
+        // The shared reader, with the scene file's limits: out-of-range numbers and deep nesting
+        // are input errors, not exceptions that escape or recursion that overflows the stack.
+        Json j = parse_json(text.str(), 64);
         ObjectReader r(j, "", "a gallery");
         spec.title = r.string("title").value_or("");
         spec.columns = r.integer("columns", 1, 64).value_or(4);
@@ -45,6 +52,8 @@ Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
             if (rel.is_absolute() || scene.find("..") != std::string::npos || scene.find(':') != std::string::npos)
                 fail(e.path_of("scene"), "must be a relative path inside the gallery's folder, got " + describe(Json(scene)));
             entry.scene = base / rel;
+            if (std::error_code exists_ec; !std::filesystem::is_regular_file(entry.scene, exists_ec))
+                fail(e.path_of("scene"), "no such scene file " + entry.scene.string());
             entry.label = e.string("label").value_or(rel.stem().string());
             if (const Json* s = e.get("shading"))
                 entry.shading = read_enum<Shading>(*s, e.path_of("shading"),
@@ -59,7 +68,8 @@ Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
         }
         r.finish();
     } catch (const FieldError& e) {
-        return input_error(path.string() + ": " + (e.path.empty() ? "" : e.path + ": ") + e.what);
+        std::string where = e.line > 0 ? ":" + std::to_string(e.line) + ":" + std::to_string(e.column) : "";
+        return input_error(path.string() + where + ": " + (e.path.empty() ? "" : e.path + ": ") + e.what);
     }
     return spec;
 }

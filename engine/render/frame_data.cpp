@@ -92,18 +92,32 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
                 d.flat_indices.insert(d.flat_indices.end(), {base, base + 1, base + 2});
             }
         } else {
-            // The lecture's rule: the polygon's centroid, face normal and mean tint, evaluated once
-            // at corner 0, which starts every triangle of the polygon's fan (world.cpp).
+            // The lecture's rule: the polygon's centroid, face normal and mean tint, so every
+            // corner carries the same inputs and the polygon gets one colour. Each triangle is
+            // rotated (keeping its winding) to start at its lowest corner, and a corner is lit
+            // only where it starts a triangle: a convex polygon's fan starts every triangle at
+            // corner 0 and is evaluated once; an ear-clipped concave one at the few corners its
+            // triangles start from, each evaluation on the same inputs (so the same colour).
+            std::vector<uint8_t> lit;
+            size_t t = 0;
             for (size_t f = 0; f < w.face_count(); ++f) {
                 uint32_t first = w.face_offsets[f], n = w.face_offsets[f + 1] - first;
+                const size_t t_begin = t;
+                while (t < w.triangle_count() && w.triangle_faces[t] == f) ++t;
                 if (n < 3) continue;
                 dvec3 tint(0.0);
                 for (uint32_t i = 0; i < n; ++i) tint += w.tints[w.face_indices[first + i]];
                 tint /= double(n);
-                uint32_t base = uint32_t(d.flat_vertices.size());
+                lit.assign(n, 0);
+                const uint32_t base = uint32_t(d.flat_vertices.size());
+                for (size_t k = t_begin; k < t; ++k) {
+                    const uint32_t* c = &w.triangle_corners[3 * k];
+                    const int r = c[0] <= c[1] && c[0] <= c[2] ? 0 : c[1] <= c[2] ? 1 : 2;
+                    lit[c[r]] = 1;
+                    for (int j = 0; j < 3; ++j) d.flat_indices.push_back(base + c[(r + j) % 3]);
+                }
                 for (uint32_t i = 0; i < n; ++i)
-                    vertex(w.face_indices[first + i], w.face_normals[f], tint, w.face_materials[f], w.face_centroids[f], i == 0);
-                for (uint32_t i = 1; i + 1 < n; ++i) d.flat_indices.insert(d.flat_indices.end(), {base, base + i, base + i + 1});
+                    vertex(w.face_indices[first + i], w.face_normals[f], tint, w.face_materials[f], w.face_centroids[f], lit[i] != 0);
             }
         }
     } else {

@@ -1,8 +1,9 @@
-// World geometry: tessellate, give normals, transform, concatenate, fan-triangulate.
+// World geometry: tessellate, give normals, transform, concatenate, triangulate.
 #include "scene/world.h"
 
 #include "scene/normals.h"
 #include "scene/primitives.h"
+#include "scene/triangulate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,8 +55,8 @@ WorldMesh build_world(const Scene& scene) {
             world.materials.push_back(object.material);
         }
 
-        // Faces, their world-space normals and centroids, and the fan triangles.
-        std::vector<uint32_t> face;
+        // Faces, their world-space normals and centroids, and their triangles.
+        std::vector<uint32_t> face, corners;
         for (size_t f = 0; f < mesh.face_count(); ++f) {
             const uint32_t* src = mesh.face_indices.data() + mesh.face_offsets[f];
             const size_t count = mesh.face_size(f);
@@ -74,8 +75,12 @@ WorldMesh build_world(const Scene& scene) {
             world.face_centroids.push_back(count ? centroid / double(count) : centroid);
             world.face_materials.push_back(object.material);
             world.face_objects.push_back(uint32_t(o));
-            for (size_t i = 1; i + 1 < count; ++i) {
-                world.triangles.insert(world.triangles.end(), {face[0], face[i], face[i + 1]});
+            corners.clear();
+            triangulate_face({&world.positions, face.data(), face.size()}, corners);
+            for (size_t k = 0; k < corners.size(); k += 3) {
+                for (size_t j = 0; j < 3; ++j) world.triangles.push_back(face[corners[k + j]]);
+                world.triangle_corners.insert(world.triangle_corners.end(), corners.begin() + std::ptrdiff_t(k),
+                                              corners.begin() + std::ptrdiff_t(k + 3));
                 world.triangle_faces.push_back(face_index);
             }
             // A normal the transform annihilated (a flattening scale) takes its face's normal.

@@ -21,8 +21,11 @@ struct WorldMesh {
     std::vector<dvec3> face_centroids; // average of the face's world-space vertices
     std::vector<uint32_t> face_materials;
     std::vector<uint32_t> face_objects;
-    // Fan triangulation of the faces: 3 vertex indices per triangle, and each triangle's face.
+    // Triangulation of the faces (scene/triangulate.h: the fan for convex faces, ear clipping
+    // for concave ones): 3 vertex indices per triangle, the same 3 as corner numbers within the
+    // face (0 .. face size - 1), and each triangle's face. A face's triangles are consecutive.
     std::vector<uint32_t> triangles;
+    std::vector<uint32_t> triangle_corners;
     std::vector<uint32_t> triangle_faces;
 
     size_t face_count() const { return face_offsets.size() - 1; }

@@ -95,8 +95,9 @@ struct Light {
     SamplePattern pattern = SamplePattern::grid;
 };
 
-// Polygon mesh. Faces are polygons (convex, fan-triangulated when drawn) and stay polygons so that
-// flat shading can light a quad once at its centroid.
+// Polygon mesh. Faces are polygons (convex ones drawn as a fan, concave or non-planar ones
+// ear-clipped; scene/triangulate.h) and stay polygons so that flat shading can light a quad once
+// at its centroid.
 struct Mesh {
     std::vector<dvec3> positions;
     std::vector<dvec3> normals;  // empty, or one per position

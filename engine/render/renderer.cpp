@@ -3,6 +3,7 @@
 #include <glint/renderer.h>
 
 #include "render/frame_data.h"
+#include "render/resource_budget.h"
 #include "render/variant_key.h"
 #include "scene/world.h"
 #include "vk/check.h"
@@ -219,6 +220,9 @@ struct Renderer::Impl {
         WorldMesh world = build_world(scene);
         auto data = build_frame_data(scene, world);
         if (!data) return data.error();
+        if (Status s = check_frame_budget(scene, estimate_frame(scene, *data, t == Target::rgba32f),
+                                          largest_device_local_heap(ctx->memory)); !s)
+            return s;
 
         vkDeviceWaitIdle(ctx->device); // buffers of the previous scene may still be in use
         VkBufferUsageFlags vb = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
@@ -370,7 +374,13 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& option
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
-Status Renderer::prepare(const Scene& scene, Target target) { return impl_->prepare(scene, target); }
+Status Renderer::prepare(const Scene& scene, Target target) {
+    try {
+        return impl_->prepare(scene, target);
+    } catch (const vk::AllocationError& e) {
+        return runtime_error(e.message); // resource_budget.h refuses what is known to be too big; this is the rest
+    }
+}
 
 Result<Image8> Renderer::draw8() {
     Image8 img(int(impl_->targets.extent.width), int(impl_->targets.extent.height));

@@ -9,6 +9,25 @@
 
 namespace glint::vk {
 
+namespace {
+
+// VK_CHECK, except that running out of memory throws AllocationError (see memory.h).
+void check_allocation(VkResult result, const char* call, VkDeviceSize bytes, const char* what, const char* file,
+                      int line) {
+    if (result == VK_SUCCESS) return;
+    if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY) {
+        char size[64];
+        std::snprintf(size, sizeof size, "%.1f MiB", double(bytes) / double(1 << 20));
+        throw AllocationError{std::string("out of memory: ") + call + " for a " + size + " " + what + " failed with " +
+                              result_name(result)};
+    }
+    check_failed(call, file, line, result);
+}
+
+#define VK_ALLOC_CHECK(call, bytes, what) check_allocation((call), #call, (bytes), (what), __FILE__, __LINE__)
+
+} // namespace
+
 uint32_t find_memory_type(const Context& ctx, uint32_t type_bits, VkMemoryPropertyFlags required,
                           VkMemoryPropertyFlags preferred) {
     for (int pass = 0; pass < 2; ++pass) {
@@ -52,7 +71,7 @@ Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags u
     ci.size = size;
     ci.usage = usage;
     ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VK_CHECK(vkCreateBuffer(ctx.device, &ci, nullptr, &b.buffer));
+    VK_ALLOC_CHECK(vkCreateBuffer(ctx.device, &ci, nullptr, &b.buffer), size, "buffer");
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(ctx.device, b.buffer, &req);
     VkMemoryPropertyFlags preferred = readback ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT : VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
@@ -61,9 +80,9 @@ Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags u
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     ai.allocationSize = req.size;
     ai.memoryTypeIndex = type;
-    VK_CHECK(vkAllocateMemory(ctx.device, &ai, nullptr, &b.memory));
-    VK_CHECK(vkBindBufferMemory(ctx.device, b.buffer, b.memory, 0));
-    VK_CHECK(vkMapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+    VK_ALLOC_CHECK(vkAllocateMemory(ctx.device, &ai, nullptr, &b.memory), req.size, "buffer");
+    VK_ALLOC_CHECK(vkBindBufferMemory(ctx.device, b.buffer, b.memory, 0), req.size, "buffer");
+    VK_ALLOC_CHECK(vkMapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped), req.size, "buffer");
     return b;
 }
 
@@ -124,14 +143,14 @@ Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSam
     ci.tiling = VK_IMAGE_TILING_OPTIMAL;
     ci.usage = usage;
     ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_CHECK(vkCreateImage(ctx.device, &ci, nullptr, &img.image));
+    VK_ALLOC_CHECK(vkCreateImage(ctx.device, &ci, nullptr, &img.image), VkDeviceSize(extent.width) * extent.height, "image");
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, img.image, &req);
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     ai.allocationSize = req.size;
     ai.memoryTypeIndex = find_memory_type(ctx, req.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VK_CHECK(vkAllocateMemory(ctx.device, &ai, nullptr, &img.memory));
-    VK_CHECK(vkBindImageMemory(ctx.device, img.image, img.memory, 0));
+    VK_ALLOC_CHECK(vkAllocateMemory(ctx.device, &ai, nullptr, &img.memory), req.size, "image");
+    VK_ALLOC_CHECK(vkBindImageMemory(ctx.device, img.image, img.memory, 0), req.size, "image");
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = img.image;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;

@@ -6,7 +6,18 @@
 
 #include <vulkan/vulkan.h>
 
+#include <string>
+
 namespace glint::vk {
+
+// Thrown by create_buffer and create_image when the device or the host is out of memory
+// (VK_ERROR_OUT_OF_DEVICE_MEMORY / _HOST_MEMORY from a create, allocate, bind or map call): the
+// one failure of a call that otherwise must not fail that a large but legal input can cause.
+// Renderer::prepare catches it and returns a runtime Error (CLI exit 1); the owners below free
+// whatever was made before the throw. Every other failing result still goes through VK_CHECK.
+struct AllocationError {
+    std::string message; // "vkAllocateMemory (1.0 GiB image): VK_ERROR_OUT_OF_DEVICE_MEMORY"
+};
 
 // Index of a memory type allowed by `type_bits` that has all of `required` (and, if possible,
 // also `preferred`). Aborts if none: every device has host-visible memory for our uses.

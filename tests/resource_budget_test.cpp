@@ -1,0 +1,109 @@
+// The frame's footprint is estimated before anything is allocated, and a legal scene that asks
+// for more than the limits is refused up front with a message that says what is too big.
+#include "render/resource_budget.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+namespace glint {
+namespace {
+
+constexpr uint64_t GiB = uint64_t(1) << 30;
+
+Scene frame(int size, int msaa, Shading shading = Shading::phong) {
+    Scene s;
+    s.source = "big.json";
+    s.render.width = size;
+    s.render.height = size;
+    s.render.msaa = msaa;
+    s.render.shading = shading;
+    return s;
+}
+
+TEST(ResourceBudget, AttachmentsAreCountedPerSample) {
+    FrameData data;
+    // 16384^2 = 2^28 pixels: RGBA8 colour 1 GiB, 4x colour 4 GiB, 4x D32 depth 4 GiB, readback 1 GiB.
+    FrameFootprint f = estimate_frame(frame(16384, 4), data, /*float_target=*/false);
+    EXPECT_EQ(f.color, 1 * GiB);
+    EXPECT_EQ(f.msaa_color, 4 * GiB);
+    EXPECT_EQ(f.depth, 4 * GiB);
+    EXPECT_EQ(f.readback, 1 * GiB);
+    EXPECT_EQ(f.device_bytes(), 10 * GiB);
+    // Single-sample: no multisampled colour, depth 1 GiB: 3 GiB, under the 6 GiB limit.
+    FrameFootprint one = estimate_frame(frame(16384, 1), data, false);
+    EXPECT_EQ(one.msaa_color, 0u);
+    EXPECT_EQ(one.device_bytes(), 3 * GiB);
+    EXPECT_TRUE(check_frame_budget(frame(16384, 1), one, 0).ok());
+    // A float target holds 16 bytes a pixel: colour and readback 4 GiB each.
+    FrameFootprint fl = estimate_frame(frame(16384, 1), data, true);
+    EXPECT_EQ(fl.device_bytes(), 9 * GiB);
+}
+
+TEST(ResourceBudget, MeshesCountTheirVertexAndIndexBuffers) {
+    FrameData data;
+    data.vertices.resize(1000);
+    data.indices.resize(3000);
+    FrameFootprint f = estimate_frame(frame(16, 1), data, false);
+    EXPECT_EQ(f.meshes, 1000 * sizeof(gpu::Vertex) + 3000 * 4);
+}
+
+TEST(ResourceBudget, TooLargeFrameIsAnInputErrorThatSaysWhat) {
+    FrameData data;
+    Status s = check_frame_budget(frame(16384, 4), estimate_frame(frame(16384, 4), data, false), 0);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().kind, ErrorKind::input);
+    const std::string& m = s.error().message;
+    EXPECT_EQ(m.rfind("big.json: the frame is too large: rendering 16384x16384 with msaa 4 needs 10.0 GiB", 0), 0u) << m;
+    EXPECT_NE(m.find("multisampled colour 4.0 GiB"), std::string::npos) << m;
+    EXPECT_NE(m.find("at most 6.0 GiB"), std::string::npos) << m;
+}
+
+TEST(ResourceBudget, SmallDeviceHeapLowersTheLimit) {
+    FrameData data;
+    const Scene s = frame(4096, 1); // 64 MiB x 3 = 192 MiB
+    FrameFootprint f = estimate_frame(s, data, false);
+    EXPECT_TRUE(check_frame_budget(s, f, 1 * GiB).ok());
+    Status small = check_frame_budget(s, f, 256 << 20); // 3/4 of 256 MiB = 192 MiB: just fits
+    EXPECT_TRUE(small.ok());
+    Status smaller = check_frame_budget(s, f, 200 << 20);
+    ASSERT_FALSE(smaller.ok());
+    EXPECT_NE(smaller.error().message.find("3/4 of the device's memory"), std::string::npos);
+}
+
+TEST(ResourceBudget, ShadingWorkIsBounded) {
+    FrameData data;
+    data.counts.point = 60000;
+    Scene s = frame(8192, 1);
+    FrameFootprint f = estimate_frame(s, data, false);
+    EXPECT_EQ(f.light_evaluations, uint64_t(8192) * 8192 * 60000);
+    Status st = check_frame_budget(s, f, 0);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().message.find("the frame is too much work"), std::string::npos);
+    // Gouraud lights the vertices only: the same lights on a small mesh are fine.
+    data.vertices.resize(10000);
+    Scene g = frame(8192, 1, Shading::gouraud);
+    EXPECT_TRUE(check_frame_budget(g, estimate_frame(g, data, false), 0).ok());
+}
+
+// The finding: 16384^2, msaa 4 and a 2048 x 2048 sphere aborted with VK_ERROR_OUT_OF_DEVICE_MEMORY
+// after 16 s. Now the renderer refuses it before allocating.
+TEST(ResourceBudget, RendererRefusesTheHugeLegalSceneUpFront) {
+    auto r = test::make_renderer();
+    ASSERT_TRUE(r);
+    Scene s = frame(16384, 4);
+    Object o;
+    o.shape = SphereShape{1.0, 512, 512};
+    s.objects.push_back(o);
+    Material m;
+    s.materials.push_back(m);
+    auto image = r->render(s);
+    ASSERT_FALSE(image.ok());
+    EXPECT_EQ(image.error().kind, ErrorKind::input);
+    EXPECT_NE(image.error().message.find("the frame is too large"), std::string::npos) << image.error().message;
+    // The renderer is still usable.
+    auto small = r->render(frame(16, 1));
+    EXPECT_TRUE(small.ok());
+}
+
+} // namespace
+} // namespace glint

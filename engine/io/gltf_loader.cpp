@@ -13,6 +13,7 @@
 // Failures throw GltfError and become an input Error naming the file at load_gltf's boundary.
 #include "io/gltf_loader.h"
 
+#include "io/gltf_schema.h"
 #include "io/json_reader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -188,11 +189,18 @@ FileGate check_document(const std::string& json_text, const fs::path& folder) {
     json_io::Json doc;
     try {
         doc = json_io::parse_json(json_text, 64);
+        check_gltf_types(doc); // a field of the wrong type would be skipped by tinygltf, silently
     } catch (const json_io::FieldError& e) {
         std::string where = e.line > 0 ? ":" + std::to_string(e.line) + ":" + std::to_string(e.column) : "";
         throw GltfError{(e.path.empty() ? "" : e.path + ": ") + e.what, where};
     }
     if (!doc.is_object()) fail("expected a glTF JSON object at the top level, got " + json_io::describe(doc));
+    // tinygltf reads a 1.0 file's fields as 2.0's (its 2.0 check is only that "asset" exists).
+    if (auto a = doc.find("asset"); a != doc.end()) {
+        auto v = a->find("version");
+        if (v == a->end() || !v->is_string() || v->get<std::string>().rfind("2.", 0) != 0)
+            fail("asset.version: only glTF 2.0 is supported, got " + (v == a->end() ? std::string("none") : json_io::describe(*v)));
+    }
 
     if (auto it = doc.find("extensionsRequired"); it != doc.end() && it->is_array()) {
         for (size_t i = 0; i < it->size(); ++i) {

@@ -5,6 +5,7 @@
 #include "io/obj_loader.h"
 
 #include "io/json_reader.h"
+#include "io/obj_text_check.h"
 
 // The implementation is in Debian's shared libtinyobjloader (the float build: real_t = float,
 // matching the tinyobjloader::tinyobjloader target, which defines nothing).
@@ -61,6 +62,10 @@ public:
             if (violation.empty()) violation = text.error().message;
             return false;
         }
+        if (std::string problem = check_mtl_text(*text); !problem.empty()) {
+            if (violation.empty()) violation = "mtllib " + name + ": " + problem;
+            return false;
+        }
         std::istringstream in(*text);
         tinyobj::LoadMtl(index, materials, &in, warn, err);
         libraries.push_back(name);
@@ -112,6 +117,8 @@ Result<Model> load_obj(const std::filesystem::path& path) {
     const std::string name = path.string();
     Result<std::string> bytes = model_io::read_file(path, name);
     if (!bytes) return bytes.error();
+    // What tinyobjloader would misread silently (obj_text_check.h) is refused first.
+    if (std::string problem = check_obj_text(*bytes); !problem.empty()) return input_error(name + ": " + problem);
     try {
         tinyobj::attrib_t attrib;
         std::vector<tinyobj::shape_t> shapes;
@@ -167,7 +174,7 @@ Result<Model> load_obj(const std::filesystem::path& path) {
             // Face f's corners start at offsets[f]; check every index before building anything.
             std::vector<size_t> offsets(sm.num_face_vertices.size() + 1, 0);
             for (size_t f = 0; f < sm.num_face_vertices.size(); ++f) offsets[f + 1] = offsets[f] + sm.num_face_vertices[f];
-            if (offsets.back() > sm.indices.size()) {
+            if (offsets.back() != sm.indices.size()) {
                 return input_error(name + ": " + shape_name + ": the face list is inconsistent");
             }
             for (size_t f = 0; f < sm.num_face_vertices.size(); ++f) {
@@ -279,7 +286,8 @@ Result<Model> load_obj(const std::filesystem::path& path) {
         if (lines > 0) model.warnings.push_back("lines and points (l, p) are ignored");
         std::istringstream wl(warn);
         for (std::string line; std::getline(wl, line);) {
-            if (!line.empty()) model.warnings.push_back("tinyobjloader: " + line);
+            // tinyobjloader ends its "Degenerated face found" warning with "\n.": no line of its own.
+            if (!line.empty() && line != ".") model.warnings.push_back("tinyobjloader: " + line);
         }
         model_io::compute_bounds(model);
         return model;

@@ -57,6 +57,7 @@ constexpr Range positive_length{0, max_coordinate, /*lo_open=*/true};
 // A model loader's Error, passed on unchanged through the FieldError machinery.
 struct PassedError {
     Error error;
+    std::string path; // the JSON path of the field that named the model file
 };
 
 // A model file loaded for a `mesh` object; objects naming the same file (and camera) share it,
@@ -416,7 +417,7 @@ LoadedModel& load_mesh_model(const Json& j, const std::string& path, const Model
     auto it = ctx.models.find(key);
     if (it != ctx.models.end()) return it->second;
     Result<Model> model = ctx.options.model_loader(resolved, path, options);
-    if (!model) throw PassedError{model.error()};
+    if (!model) throw PassedError{model.error(), path};
     return ctx.models.emplace(key, LoadedModel{std::move(model).value(), 0, false}).first->second;
 }
 
@@ -862,7 +863,8 @@ Result<Scene> parse_scene(const std::string& text, const std::string& name,
         if (e.line > 0) where += ":" + std::to_string(e.line) + ":" + std::to_string(e.column);
         return input_error(where + ": " + (e.path.empty() ? "" : e.path + ": ") + e.what);
     } catch (const PassedError& e) {
-        return e.error;
+        // The model's own message names the model file; say which scene and field named it.
+        return Error{e.error.kind, name + ": " + e.path + ": " + e.error.message};
     } catch (const std::bad_alloc&) {
         return input_error(name + ": the scene is too large to load");
     } catch (const nlohmann::json::exception& e) {

@@ -13,6 +13,7 @@ option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(GLINT_BUILD_TESTS "Build the test suite" ON)
 option(GLINT_BUILD_BENCH "Build the benchmarks" ON)
 option(GLINT_SHADER_DEBUG_INFO "Compile shaders with debug info (-g)" OFF)
+option(GLINT_FUZZ "Build the libFuzzer targets (clang; instruments everything with ASan + UBSan)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GlintWarnings)
@@ -22,6 +23,7 @@ include(GlintShaders)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+add_subdirectory(fuzz)
 if(GLINT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

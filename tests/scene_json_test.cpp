@@ -929,7 +929,8 @@ TEST(SceneJson, PassesTheModelLoadersErrorOn) {
     options.model_loader = [](const fs::path& p, const std::string&, const ModelOptions&) -> Result<Model> {
         return input_error(p.generic_string() + ": accessor 3 reads past its buffer");
     };
-    EXPECT_EQ(error_of(mesh_object("m.gltf"), options), "scenes/m.gltf: accessor 3 reads past its buffer");
+    // The model's message, behind the scene file and the field that named the model.
+    EXPECT_EQ(error_of(mesh_object("m.gltf"), options), "t.json: objects[0].mesh: scenes/m.gltf: accessor 3 reads past its buffer");
 }
 
 TEST(SceneJson, RejectsAbsoluteMeshPath) {

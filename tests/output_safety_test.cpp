@@ -123,6 +123,19 @@ TEST_F(OutputSafety, EveryCommandRefusesFifoDirectoryAndOutsideSymlink) {
     fs::remove(outside);
 }
 
+// Both outputs are checked before rendering: a refused --float leaves no PNG behind.
+TEST_F(OutputSafety, OneRefusedOutputMeansNoOutputAtAll) {
+    const fs::path fifo = dir / "f.pfm";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0666), 0);
+    for (const char* command : {"render", "truth"}) {
+        test::CliRun r = test::run_cli(std::string(command) + " " + scene.string() + " -o " + (dir / "a.png").string() +
+                                       " --float " + fifo.string());
+        EXPECT_EQ(r.code, 2) << r.out;
+        EXPECT_NE(r.out.find("cannot write " + fifo.string() + ": it is a FIFO"), std::string::npos) << r.out;
+        EXPECT_FALSE(fs::exists(dir / "a.png")) << command;
+    }
+}
+
 TEST_F(OutputSafety, SymlinkInsideTheFolderIsFollowedAndKept) {
     const fs::path real = dir / "real.png", link = dir / "link.png";
     std::ofstream(real) << "old";

@@ -3,6 +3,7 @@
 
 #include "io/gallery_spec.h"
 #include "io/image_io.h"
+#include "io/output_file.h"
 #include "report/contact_sheet.h"
 
 #include <glint/renderer.h>
@@ -36,6 +37,7 @@ int run_gallery(const std::vector<std::string>& argv) {
     if (args.positional.size() > 1) return report(input_error("glint gallery: expected at most one gallery file"));
     std::string spec_path = args.positional.empty() ? "scenes/gallery.json" : args.positional[0];
     std::string out = args.get("--out").value_or("gallery.png");
+    if (auto c = check_output_target(out); !c) return report(c.error()); // before rendering anything
     auto spec = load_gallery_spec(spec_path);
     if (!spec) return report(spec.error());
     // Load every scene first: a bad entry fails before any rendering, and nothing is written.

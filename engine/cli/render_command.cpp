@@ -6,6 +6,7 @@
 #include "accuracy/auto_quality.h"
 #include "accuracy/sweep.h"
 #include "io/image_io.h"
+#include "io/output_file.h"
 #include "metrics/diff_policy.h"
 #include "truth/ground_truth.h"
 
@@ -121,6 +122,10 @@ int run_render(const std::vector<std::string>& argv) {
     if (png) if (Status s = check_extension("-o", *png, ".png"); !s) return report(s.error());
     if (pfm) if (Status s = check_extension("--float", *pfm, ".pfm"); !s) return report(s.error());
     if (reference) if (Status s = check_extension("--reference", *reference, ".png"); !s) return report(s.error());
+    // Outputs that may not be replaced (a device, a FIFO, ...) are refused before any work, so
+    // nothing is written when one of two outputs is refused.
+    for (const auto& out : {png, pfm})
+        if (out) if (auto c = check_output_target(*out); !c) return report(c.error());
     if (args.has("--update-reference") && !reference)
         return report(input_error("glint render: --update-reference needs --reference GOLDEN.png"));
     auto policy = parse_diff_policy(args);

@@ -3,6 +3,7 @@
 #include "cli/scene_flags.h"
 
 #include "io/image_io.h"
+#include "io/output_file.h"
 #include "truth/ground_truth.h"
 
 #include <cstdio>
@@ -42,6 +43,8 @@ int run_truth(const std::vector<std::string>& argv) {
     auto png = args.get("--output");
     auto pfm = args.get("--float");
     if (!png && !pfm) return report(input_error("glint truth: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
+    for (const auto& out : {png, pfm}) // refused before the (long) work, and before either is written
+        if (out) if (auto c = check_output_target(*out); !c) return report(c.error());
     auto scene = load_scene_with_flags(args.positional[0], args, args.has("--quiet"));
     if (!scene) return report(scene.error());
     TruthOptions options;

@@ -13,6 +13,10 @@ shift 2
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(scene_json gltf glb obj png pfm gallery args)
 
+# The targets write each input to a scratch file (fuzz/scratch.h): on tmpfs that is ~30x faster
+# than on disk.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
+
 status=0
 for t in "${targets[@]}"; do
   case "$t" in

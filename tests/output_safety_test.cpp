@@ -200,7 +200,7 @@ int signal_mid_write(const fs::path& folder, const fs::path& target, size_t byte
 TEST_F(OutputSafety, SigtermSigintSigxfszRemoveTheTemporary) {
     for (int sig : {SIGTERM, SIGINT, SIGXFSZ}) {
         const fs::path target = dir / "big.bin";
-        const int status = signal_mid_write(dir, target, size_t(512) << 20, sig);
+        const int status = signal_mid_write(dir, target, size_t(128) << 20, sig);
         ASSERT_NE(status, -1) << "signal " << sig << " never arrived mid-write";
         EXPECT_FALSE(fs::exists(target)) << "signal " << sig;
         EXPECT_FALSE(has_temporary(dir)) << "signal " << sig << " left a temporary";
@@ -210,7 +210,7 @@ TEST_F(OutputSafety, SigtermSigintSigxfszRemoveTheTemporary) {
 TEST_F(OutputSafety, SigkillNeverLeavesAPartialFileUnderTheOutputName) {
     const fs::path target = dir / "big.bin";
     std::ofstream(target) << "previous";
-    const int status = signal_mid_write(dir, target, size_t(512) << 20, SIGKILL);
+    const int status = signal_mid_write(dir, target, size_t(128) << 20, SIGKILL);
     ASSERT_NE(status, -1);
     // The old file is there, whole; the temporary may remain (SIGKILL cannot be caught).
     std::ifstream in(target);

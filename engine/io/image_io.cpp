@@ -44,6 +44,9 @@ namespace {
 constexpr uint64_t max_dimension = 32768;
 constexpr uint64_t max_pixels = uint64_t(1) << 27;
 constexpr uint64_t max_file_bytes = uint64_t(1) << 30;
+// The most libpng may allocate for one ancillary chunk (text, ICC profile); libpng's default is
+// unlimited in Debian's build.
+constexpr uint64_t max_chunk_bytes = uint64_t(16) << 20;
 
 // How much of a file read_image_header reads: a PNG signature and IHDR, or a PFM header.
 constexpr size_t max_header_bytes = 4096;
@@ -204,6 +207,10 @@ bool decode_png(const std::filesystem::path& path, PngContext& ctx) {
     if (setjmp(png_jmpbuf(png)))
         return false;
     png_set_read_fn(png, &ctx, png_read_fn);
+    // libpng's own limits as a second line: the image size, and what it allocates for one
+    // ancillary chunk (text, ICC profile).
+    png_set_user_limits(png, png_uint_32(max_dimension), png_uint_32(max_dimension));
+    png_set_chunk_malloc_max(png, png_alloc_size_t(max_chunk_bytes));
     png_read_info(png, info);
 
     ctx.width = png_get_image_width(png, info);
@@ -261,7 +268,28 @@ bool decode_png(const std::filesystem::path& path, PngContext& ctx) {
     return true;
 }
 
+// Walks the chunk list before libpng does: a chunk whose declared length runs past the end of the
+// file is refused here, where libpng would first allocate (and clear) a buffer of that length,
+// up to 2 GiB for a 100-byte file (found by fuzzing).
+Status check_png_chunks(const std::filesystem::path& path, const std::vector<uint8_t>& b) {
+    for (size_t pos = 8; pos + 8 <= b.size();) {
+        const uint64_t length = uint64_t(b[pos]) << 24 | uint64_t(b[pos + 1]) << 16 | uint64_t(b[pos + 2]) << 8 | b[pos + 3];
+        std::string type(reinterpret_cast<const char*>(&b[pos + 4]), 4);
+        for (char& c : type)
+            if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';
+        if (length > 0x7FFFFFFFu || pos + 12 + length > b.size())
+            return input_error(path.string() + ": invalid PNG file (chunk " + type + " at byte " + std::to_string(pos) +
+                               " declares " + std::to_string(length) + " bytes, past the end of the file)");
+        if (type == "IEND")
+            break;
+        pos += 12 + size_t(length);
+    }
+    return Ok{};
+}
+
 Result<ImageF> read_png(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+    if (Status s = check_png_chunks(path, bytes); !s)
+        return s.error();
     PngContext ctx;
     ctx.data = bytes.data();
     ctx.size = bytes.size();

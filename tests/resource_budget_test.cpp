@@ -33,7 +33,7 @@ TEST(ResourceBudget, AttachmentsAreCountedPerSample) {
     FrameFootprint one = estimate_frame(frame(16384, 1), data, false);
     EXPECT_EQ(one.msaa_color, 0u);
     EXPECT_EQ(one.device_bytes(), 3 * GiB);
-    EXPECT_TRUE(check_frame_budget(frame(16384, 1), one, 0).ok());
+    EXPECT_TRUE(check_frame_budget(frame(16384, 1), one, {}).ok());
     // A float target holds 16 bytes a pixel: colour and readback 4 GiB each.
     FrameFootprint fl = estimate_frame(frame(16384, 1), data, true);
     EXPECT_EQ(fl.device_bytes(), 9 * GiB);
@@ -49,7 +49,7 @@ TEST(ResourceBudget, MeshesCountTheirVertexAndIndexBuffers) {
 
 TEST(ResourceBudget, TooLargeFrameIsAnInputErrorThatSaysWhat) {
     FrameData data;
-    Status s = check_frame_budget(frame(16384, 4), estimate_frame(frame(16384, 4), data, false), 0);
+    Status s = check_frame_budget(frame(16384, 4), estimate_frame(frame(16384, 4), data, false), {});
     ASSERT_FALSE(s.ok());
     EXPECT_EQ(s.error().kind, ErrorKind::input);
     const std::string& m = s.error().message;
@@ -58,16 +58,24 @@ TEST(ResourceBudget, TooLargeFrameIsAnInputErrorThatSaysWhat) {
     EXPECT_NE(m.find("at most 6.0 GiB"), std::string::npos) << m;
 }
 
-TEST(ResourceBudget, SmallDeviceHeapLowersTheLimit) {
+// lavapipe (Mesa 22.3) reports a 2 GiB heap and maxMemoryAllocationSize: no one target may be
+// larger, whatever the total.
+TEST(ResourceBudget, TargetLargerThanOneAllocationIsRefused) {
     FrameData data;
-    const Scene s = frame(4096, 1); // 64 MiB x 3 = 192 MiB
-    FrameFootprint f = estimate_frame(s, data, false);
-    EXPECT_TRUE(check_frame_budget(s, f, 1 * GiB).ok());
-    Status small = check_frame_budget(s, f, 256 << 20); // 3/4 of 256 MiB = 192 MiB: just fits
-    EXPECT_TRUE(small.ok());
-    Status smaller = check_frame_budget(s, f, 200 << 20);
-    ASSERT_FALSE(smaller.ok());
-    EXPECT_NE(smaller.error().message.find("3/4 of the device's memory"), std::string::npos);
+    const DeviceMemoryLimits lavapipe{2 * GiB, 2 * GiB};
+    EXPECT_EQ(lavapipe.single_allocation(), 2 * GiB);
+    EXPECT_EQ((DeviceMemoryLimits{1 * GiB, 0}).single_allocation(), 1 * GiB);
+    EXPECT_EQ((DeviceMemoryLimits{4 * GiB, 1 * GiB}).single_allocation(), 1 * GiB);
+    // 16384^2 single-sample: three 1 GiB parts, each allocatable.
+    EXPECT_TRUE(check_frame_budget(frame(16384, 1), estimate_frame(frame(16384, 1), data, false), lavapipe).ok());
+    Status msaa = check_frame_budget(frame(16384, 4), estimate_frame(frame(16384, 4), data, false), lavapipe);
+    ASSERT_FALSE(msaa.ok());
+    EXPECT_EQ(msaa.error().message,
+              "big.json: the frame is too large: rendering 16384x16384 with msaa 4 needs a 4.0 GiB multisampled colour "
+              "target, more than the 2.0 GiB the device can allocate at once; reduce the image size, msaa or tessellation");
+    Status fl = check_frame_budget(frame(16384, 1), estimate_frame(frame(16384, 1), data, true), lavapipe);
+    ASSERT_FALSE(fl.ok());
+    EXPECT_NE(fl.error().message.find("needs a 4.0 GiB colour target"), std::string::npos) << fl.error().message;
 }
 
 TEST(ResourceBudget, ShadingWorkIsBounded) {
@@ -76,13 +84,13 @@ TEST(ResourceBudget, ShadingWorkIsBounded) {
     Scene s = frame(8192, 1);
     FrameFootprint f = estimate_frame(s, data, false);
     EXPECT_EQ(f.light_evaluations, uint64_t(8192) * 8192 * 60000);
-    Status st = check_frame_budget(s, f, 0);
+    Status st = check_frame_budget(s, f, {});
     ASSERT_FALSE(st.ok());
     EXPECT_NE(st.error().message.find("the frame is too much work"), std::string::npos);
     // Gouraud lights the vertices only: the same lights on a small mesh are fine.
     data.vertices.resize(10000);
     Scene g = frame(8192, 1, Shading::gouraud);
-    EXPECT_TRUE(check_frame_budget(g, estimate_frame(g, data, false), 0).ok());
+    EXPECT_TRUE(check_frame_budget(g, estimate_frame(g, data, false), {}).ok());
 }
 
 // The finding: 16384^2, msaa 4 and a 2048 x 2048 sphere aborted with VK_ERROR_OUT_OF_DEVICE_MEMORY

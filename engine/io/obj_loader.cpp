@@ -118,7 +118,8 @@ Result<Model> load_obj(const std::filesystem::path& path) {
     Result<std::string> bytes = model_io::read_file(path, name);
     if (!bytes) return bytes.error();
     // What tinyobjloader would misread silently (obj_text_check.h) is refused first.
-    if (std::string problem = check_obj_text(*bytes); !problem.empty()) return input_error(name + ": " + problem);
+    ShortFaces short_faces;
+    if (std::string problem = check_obj_text(*bytes, &short_faces); !problem.empty()) return input_error(name + ": " + problem);
     try {
         tinyobj::attrib_t attrib;
         std::vector<tinyobj::shape_t> shapes;
@@ -280,14 +281,19 @@ Result<Model> load_obj(const std::filesystem::path& path) {
         }
 
         if (textures) model.warnings.push_back("textures are ignored (glint renders material colours only)");
+        // tinyobjloader drops faces of 1 or 2 corners itself (warning once per face, without a
+        // line); say it once, with the count and where the first one is.
+        skipped_faces += short_faces.count;
         if (skipped_faces > 0) {
-            model.warnings.push_back(std::to_string(skipped_faces) + " faces with fewer than 3 vertices were skipped");
+            model.warnings.push_back(std::to_string(skipped_faces) + " faces with fewer than 3 vertices were skipped" +
+                                     (short_faces.count ? " (the first at line " + std::to_string(short_faces.first_line) + ")" : ""));
         }
         if (lines > 0) model.warnings.push_back("lines and points (l, p) are ignored");
         std::istringstream wl(warn);
         for (std::string line; std::getline(wl, line);) {
             // tinyobjloader ends its "Degenerated face found" warning with "\n.": no line of its own.
-            if (!line.empty() && line != ".") model.warnings.push_back("tinyobjloader: " + line);
+            if (line.empty() || line == "." || line == "Degenerated face found") continue; // said above
+            model.warnings.push_back("tinyobjloader: " + line);
         }
         model_io::compute_bounds(model);
         return model;

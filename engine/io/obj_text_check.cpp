@@ -53,6 +53,7 @@ bool corner_ok(std::string_view t) {
     return parts <= 3;
 }
 
+// Calls check(tokens, line number) for every line with a statement; stops at the first problem.
 template <class F>
 std::string each_line(const std::string& text, F&& check) {
     size_t line_no = 0;
@@ -66,7 +67,7 @@ std::string each_line(const std::string& text, F&& check) {
         if (size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
         std::vector<std::string_view> t = tokens(line);
         if (t.empty()) continue;
-        std::string problem = check(t);
+        std::string problem = check(t, line_no);
         if (!problem.empty()) return "line " + std::to_string(line_no) + ": " + problem;
     }
     return {};
@@ -78,9 +79,10 @@ std::string shorten(std::string_view t) {
 
 } // namespace
 
-std::string check_obj_text(const std::string& text) {
-    return each_line(text, [](const std::vector<std::string_view>& t) -> std::string {
+std::string check_obj_text(const std::string& text, ShortFaces* short_faces) {
+    return each_line(text, [&](const std::vector<std::string_view>& t, size_t line) -> std::string {
         const std::string_view key = t[0];
+        if (key == "f" && t.size() < 4 && short_faces && short_faces->count++ == 0) short_faces->first_line = line;
         if (key == "v" || key == "vn" || key == "vt") {
             for (size_t i = 1; i < t.size(); ++i)
                 if (!finite_number(t[i]))
@@ -99,7 +101,7 @@ std::string check_obj_text(const std::string& text) {
 }
 
 std::string check_mtl_text(const std::string& text) {
-    return each_line(text, [](const std::vector<std::string_view>& t) -> std::string {
+    return each_line(text, [](const std::vector<std::string_view>& t, size_t) -> std::string {
         const std::string_view key = t[0];
         for (const char* k : {"Ka", "Kd", "Ks", "Ke", "Tf", "Ns", "Ni", "d", "Tr"}) {
             if (key != k) continue;

@@ -20,7 +20,13 @@ inline constexpr size_t max_obj_face_corners = 255;
 // - `v`, `vn`, `vt`: every value a finite decimal number;
 // - `f`, `l`, `p`: every index a non-zero integer that fits in 32 bits (sign allowed, for
 //   relative indices), `f` at most max_obj_face_corners corners.
-std::string check_obj_text(const std::string& text);
+// `short_faces` (optional) counts `f` statements of 1 or 2 corners, which tinyobjloader drops,
+// and `first_short_face` is the line of the first, so the loader can say once what it dropped.
+struct ShortFaces {
+    size_t count = 0;
+    size_t first_line = 0;
+};
+std::string check_obj_text(const std::string& text, ShortFaces* short_faces = nullptr);
 
 // The same for an MTL file: the values of Ka, Kd, Ks, Ke, Tf, Ns, Ni, d and Tr finite numbers.
 std::string check_mtl_text(const std::string& text);

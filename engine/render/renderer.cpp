@@ -221,7 +221,7 @@ struct Renderer::Impl {
         auto data = build_frame_data(scene, world);
         if (!data) return data.error();
         if (Status s = check_frame_budget(scene, estimate_frame(scene, *data, t == Target::rgba32f),
-                                          largest_device_local_heap(ctx->memory)); !s)
+                                          device_memory_limits(ctx->physical, ctx->memory)); !s)
             return s;
 
         vkDeviceWaitIdle(ctx->device); // buffers of the previous scene may still be in use

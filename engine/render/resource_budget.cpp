@@ -1,6 +1,7 @@
 #include "render/resource_budget.h"
 
 #include <algorithm>
+#include <utility>
 #include <cstdio>
 
 namespace glint {
@@ -15,8 +16,10 @@ FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool fl
     f.msaa_color = samples > 1 ? pixels * bpp * samples : 0;
     f.depth = pixels * 4 * samples;
     f.readback = pixels * bpp;
-    f.meshes = data.vertices.size() * sizeof(gpu::Vertex) + data.indices.size() * sizeof(uint32_t) +
-               data.flat_vertices.size() * sizeof(gpu::FlatVertex) + data.flat_indices.size() * sizeof(uint32_t);
+    const uint64_t vertex_bytes = data.vertices.size() * sizeof(gpu::Vertex) + data.flat_vertices.size() * sizeof(gpu::FlatVertex);
+    const uint64_t index_bytes = (data.indices.size() + data.flat_indices.size()) * sizeof(uint32_t);
+    f.meshes = vertex_bytes + index_bytes;
+    f.largest_buffer = std::max(vertex_bytes, index_bytes);
     f.other = data.lights.size() * sizeof(gpu::GlintLight) + data.materials.size() * sizeof(gpu::GlintMaterial);
     const uint64_t lights = std::max<uint64_t>(data.counts.total(), 1);
     uint64_t points = 0;
@@ -29,11 +32,24 @@ FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool fl
     return f;
 }
 
-uint64_t largest_device_local_heap(const VkPhysicalDeviceMemoryProperties& memory) {
-    uint64_t best = 0;
+uint64_t DeviceMemoryLimits::single_allocation() const {
+    if (largest_heap && max_allocation) return std::min(largest_heap, max_allocation);
+    return largest_heap ? largest_heap : max_allocation;
+}
+
+DeviceMemoryLimits device_memory_limits(VkPhysicalDevice physical, const VkPhysicalDeviceMemoryProperties& memory) {
+    DeviceMemoryLimits limits;
     for (uint32_t i = 0; i < memory.memoryHeapCount && i < VK_MAX_MEMORY_HEAPS; ++i)
-        if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) best = std::max<uint64_t>(best, memory.memoryHeaps[i].size);
-    return best;
+        if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+            limits.largest_heap = std::max<uint64_t>(limits.largest_heap, memory.memoryHeaps[i].size);
+    if (physical) {
+        VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+        VkPhysicalDeviceProperties2 p{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+        p.pNext = &m3;
+        vkGetPhysicalDeviceProperties2(physical, &p);
+        limits.max_allocation = m3.maxMemoryAllocationSize;
+    }
+    return limits;
 }
 
 std::string format_bytes(uint64_t bytes) {
@@ -44,25 +60,32 @@ std::string format_bytes(uint64_t bytes) {
     return buf;
 }
 
-Status check_frame_budget(const Scene& scene, const FrameFootprint& f, uint64_t device_heap_bytes) {
+Status check_frame_budget(const Scene& scene, const FrameFootprint& f, const DeviceMemoryLimits& device) {
     const RenderSettings& r = scene.render;
     const std::string source = scene.source.empty() ? std::string("the scene") : scene.source.string();
     const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height) +
                              (r.msaa == 4 ? " with msaa 4" : "");
-    uint64_t limit = max_frame_device_bytes;
-    std::string limit_why = "glint's limit for one frame";
-    if (device_heap_bytes > 0 && device_heap_bytes / 4 * 3 < limit) {
-        limit = device_heap_bytes / 4 * 3;
-        limit_why = "3/4 of the device's memory";
+    if (const uint64_t single = device.single_allocation(); single > 0) {
+        const std::pair<uint64_t, const char*> parts[] = {{f.msaa_color, "multisampled colour target"},
+                                                          {f.color, "colour target"},
+                                                          {f.depth, "depth target"},
+                                                          {f.readback, "readback buffer"},
+                                                          {f.largest_buffer, "mesh buffer"}};
+        for (const auto& [bytes, what] : parts) {
+            if (bytes <= single) continue;
+            return input_error(source + ": the frame is too large: rendering " + size + " needs a " +
+                               format_bytes(bytes) + " " + what + ", more than the " + format_bytes(single) +
+                               " the device can allocate at once; reduce the image size, msaa or tessellation");
+        }
     }
-    if (f.device_bytes() > limit) {
+    if (f.device_bytes() > max_frame_device_bytes) {
         std::string parts = "colour " + format_bytes(f.color);
         if (f.msaa_color) parts += ", multisampled colour " + format_bytes(f.msaa_color);
         parts += ", depth " + format_bytes(f.depth) + ", readback " + format_bytes(f.readback) + ", meshes " +
                  format_bytes(f.meshes);
         return input_error(source + ": the frame is too large: rendering " + size + " needs " +
                            format_bytes(f.device_bytes()) + " of device memory (" + parts + "), at most " +
-                           format_bytes(limit) + " (" + limit_why + "); reduce the image size, msaa or tessellation");
+                           format_bytes(max_frame_device_bytes) + "; reduce the image size, msaa or tessellation");
     }
     if (f.light_evaluations > max_light_evaluations) {
         char count[32];

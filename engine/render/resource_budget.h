@@ -18,11 +18,14 @@
 namespace glint {
 
 // The limits, and why:
-// - Device memory for one frame: 6 GiB. The largest single-sample 8-bit frame (16384^2: colour,
-//   depth and readback, 3 GiB) fits with room for meshes; 4x MSAA at that size (10 GiB) or a
-//   float target at it (9 GiB) does not. lavapipe's "device" memory is the host's RAM, shared with
-//   the CPU-side copies of the same data, and CI machines have 7 GiB or more. Also at most 3/4 of
-//   the largest device-local heap the device reports, for a device with less.
+// - No single target or buffer larger than the device can allocate at once
+//   (maxMemoryAllocationSize, and the heap it comes from): lavapipe (Mesa 22.3) says 2 GiB for
+//   both, so 16384^2 with 4x MSAA (a 4 GiB colour target) or a 16384^2 float target (4 GiB) is
+//   refused; that is where the scene failed in vkBindImageMemory.
+// - Device memory for one frame in all: 6 GiB. lavapipe's "device" memory is the host's RAM,
+//   shared with the CPU-side copies of the same data, and CI machines have 7 GiB or more. The
+//   largest single-sample 8-bit frame (16384^2: colour, depth and readback, 3 GiB) fits with room
+//   for meshes.
 // - Light evaluations: 2^38 (~2.7e11). The shading work of one frame: per pixel (x MSAA samples)
 //   for Phong, per vertex for Gouraud, per polygon for flat, times the point lights after area
 //   lights are expanded. lavapipe evaluates on the order of 1e9 a second on 2 cores, so this
@@ -36,6 +39,7 @@ struct FrameFootprint {
     uint64_t depth = 0;      // D32, with the colour's sample count
     uint64_t readback = 0;   // host-visible copy of the colour target
     uint64_t meshes = 0;     // vertex and index buffers
+    uint64_t largest_buffer = 0; // the larger of the vertex and the index buffer
     uint64_t other = 0;      // lights, materials
     uint64_t light_evaluations = 0;
 
@@ -44,12 +48,16 @@ struct FrameFootprint {
 
 FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool float_target);
 
-// Ok, or an input error starting with the scene's source that lists the footprint's parts.
-// `device_heap_bytes` is the largest device-local heap (0: unknown, only the fixed limit applies).
-Status check_frame_budget(const Scene& scene, const FrameFootprint& footprint, uint64_t device_heap_bytes);
+// What the device can give: 0 where unknown (then only the fixed limits apply).
+struct DeviceMemoryLimits {
+    uint64_t largest_heap = 0;   // the largest DEVICE_LOCAL heap
+    uint64_t max_allocation = 0; // VkPhysicalDeviceMaintenance3Properties::maxMemoryAllocationSize
+    uint64_t single_allocation() const; // the smaller of the two that are known
+};
+DeviceMemoryLimits device_memory_limits(VkPhysicalDevice physical, const VkPhysicalDeviceMemoryProperties& memory);
 
-// The size of the largest DEVICE_LOCAL heap (lavapipe: the host's memory), 0 when none.
-uint64_t largest_device_local_heap(const VkPhysicalDeviceMemoryProperties& memory);
+// Ok, or an input error starting with the scene's source that says which part is too big.
+Status check_frame_budget(const Scene& scene, const FrameFootprint& footprint, const DeviceMemoryLimits& device);
 
 // "1.5 GiB", "320 MiB", "12 KiB": for the messages.
 std::string format_bytes(uint64_t bytes);

@@ -200,8 +200,16 @@ Result<uint32_t> choose(std::vector<DeviceInfo>& infos, const std::string& wante
 // them at vkDestroyInstance, and LeakSanitizer then cannot name the module of their one-time
 // global allocations (it prints "<unknown module>"), so they could be neither told apart from
 // glint's own leaks nor suppressed by name (tests/lsan.supp). A no-op in other builds.
-void pin_driver_modules_for_sanitizers() {
+// gcc defines __SANITIZE_ADDRESS__; clang 14 (the fuzz build) only answers __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
+#define GLINT_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GLINT_ASAN 1
+#endif
+#endif
+void pin_driver_modules_for_sanitizers() {
+#if defined(GLINT_ASAN)
     for (const char* name : {"libvulkan_lvp.so", "libVkLayer_khronos_validation.so"})
         dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
 #endif

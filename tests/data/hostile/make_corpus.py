@@ -353,8 +353,8 @@ ob("nan_vertex.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "line 1: v value 
 ob("huge_vertex.obj", "v 1e30 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "huge coordinate")
 ob("inf_normal.obj", QUAD + "vn inf 0 1\nf 1//1 2//1 3//1\n", "line 5: vn value 'inf' is not a finite number")
 # Dropped faces are said once, naming what was dropped; the rest renders.
-ob("one_vertex_face.obj", QUAD + "f 1\nf 1 2 3\n", "Degenerated face found", 0)
-ob("two_vertex_face.obj", QUAD + "f 1 2\nf 1 2 3\n", "Degenerated face found", 0)
+ob("one_vertex_face.obj", QUAD + "f 1\nf 1 2 3\n", "1 faces with fewer than 3 vertices were skipped (the first at line 5)", 0)
+ob("two_vertex_face.obj", QUAD + "f 1 2 3\nf 1 2\nf 2 3\nf 1 2 3\n", "2 faces with fewer than 3 vertices were skipped (the first at line 6)", 0)
 ob("lines_only.obj", QUAD + "l 1 2 3\nf 1 2 3\n", "lines and points", 0)
 # 100 000-corner faces with integer coordinates (exact in the loader's floats): a square whose
 # sides carry 25 000 corners each (collinear corners are convex: fanned), and the same square with

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 namespace glint {
 namespace {
 
@@ -111,6 +114,28 @@ TEST(ResourceBudget, RendererRefusesTheHugeLegalSceneUpFront) {
     // The renderer is still usable.
     auto small = r->render(frame(16, 1));
     EXPECT_TRUE(small.ok());
+}
+
+// A Vulkan allocation that fails anyway (here: a 1 GiB target under a memory limit) is an error
+// value, exit 1 with a message, never an abort. The limit: `ulimit -v` in a plain build; ASan
+// reserves terabytes of address space, so its build caps one allocation instead
+// (max_allocation_size_mb, with allocator_may_return_null so the driver sees NULL).
+TEST(ResourceBudget, VulkanOutOfMemoryIsExitOneWithAMessage) {
+    const std::filesystem::path dir = test::fresh_test_dir("budget-");
+    std::ofstream(dir / "big.json") << R"({"image": {"width": 16384, "height": 16384}, "objects": [{"shape": {"type": "sphere"}}],
+                                          "lights": [{"type": "point", "position": [2, 2, 2]}]})";
+    const std::string render = std::string(GLINT_CLI_PATH) + " render " + (dir / "big.json").string() + " -o " +
+                               (dir / "out.png").string();
+#if defined(__SANITIZE_ADDRESS__)
+    const std::string command = "env ASAN_OPTIONS=detect_leaks=0:max_allocation_size_mb=512:allocator_may_return_null=1 " + render;
+#else
+    const std::string command = "bash -c 'ulimit -v 2000000; exec " + render + "'";
+#endif
+    test::CliRun r = test::run_command(command + " 2>&1");
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_NE(r.out.find("out of memory: vkAllocateMemory"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("VK_ERROR_OUT_OF_"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
 }
 
 } // namespace

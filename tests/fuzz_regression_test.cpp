@@ -42,8 +42,9 @@ TEST_P(FuzzReplay, SeedsAndRegressionsRunCleanly) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Targets, FuzzReplay, ::testing::ValuesIn(fuzz::kTargets),
-                         [](const ::testing::TestParamInfo<fuzz::NamedTarget>& info) { return std::string(info.param.name); });
+std::string target_name(const ::testing::TestParamInfo<fuzz::NamedTarget>& param) { return param.param.name; }
+
+INSTANTIATE_TEST_SUITE_P(Targets, FuzzReplay, ::testing::ValuesIn(fuzz::kTargets), target_name);
 
 } // namespace
 } // namespace glint

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -71,7 +72,9 @@ TEST_P(HostileCorpus, ExitCodeAndMessageAsTheTableSays) {
     const test::CliRun r = test::run_command("timeout 120 " + std::string(GLINT_CLI_PATH) + " " + args + " 2>&1");
     SCOPED_TRACE(row.file + ": glint " + args);
     EXPECT_EQ(r.code, row.code) << r.out;
-    if (!row.fragment.empty()) EXPECT_NE(r.out.find(row.fragment), std::string::npos) << "expected '" << row.fragment << "' in: " << r.out;
+    if (!row.fragment.empty()) {
+        EXPECT_NE(r.out.find(row.fragment), std::string::npos) << "expected '" << row.fragment << "' in: " << r.out;
+    }
     if (row.code != 0) {
         EXPECT_NE(r.out.find(file.string()), std::string::npos) << "the message must name the file: " << r.out;
         std::vector<std::string> left;

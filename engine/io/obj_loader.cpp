@@ -62,8 +62,8 @@ public:
             if (violation.empty()) violation = text.error().message;
             return false;
         }
-        if (std::string problem = check_mtl_text(*text); !problem.empty()) {
-            if (violation.empty()) violation = "mtllib " + name + ": " + problem;
+        if (std::string bad = check_mtl_text(*text); !bad.empty()) {
+            if (violation.empty()) violation = "mtllib " + name + ": " + bad;
             return false;
         }
         std::istringstream in(*text);

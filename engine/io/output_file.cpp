@@ -1,5 +1,6 @@
 #include "io/output_file.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>

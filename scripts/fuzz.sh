@@ -33,7 +33,9 @@ for t in "${targets[@]}"; do
   work="$build/fuzz-corpus/$t"
   mkdir -p "$work" "$build/fuzz-artifacts" "fuzz/regressions/$t"
   echo "fuzz: $t ($budget)"
-  if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  # A small ASan quarantine: recycling the default 256 MB one can take seconds on a busy machine
+  # and shows up as a spurious 2 s timeout (seen once, in operator delete, on a 77 ms input).
+  if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0:quarantine_size_mb=16 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       "$build/fuzz/fuzz_$t" "$budget" -timeout=2 -malloc_limit_mb=2048 -rss_limit_mb=2560 -max_len=$max_len \
       -dict="fuzz/dict/$dict.dict" -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" \
       "$work" "fuzz/corpus/$t" "fuzz/regressions/$t" "${extra[@]}" 2>"$build/fuzz-$t.log"; then

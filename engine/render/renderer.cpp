@@ -4,6 +4,7 @@
 
 #include "render/frame_data.h"
 #include "render/light_tiles.h"
+#include "render/resource_budget.h"
 #include "render/spec_constants.h"
 #include "render/variant_key.h"
 #include "scene/world.h"
@@ -244,6 +245,9 @@ struct Renderer::Impl {
         WorldMesh world = build_world(scene);
         auto data = build_frame_data(scene, world);
         if (!data) return data.error();
+        if (Status s = check_frame_budget(scene, estimate_frame(scene, *data, t == Target::rgba32f),
+                                          device_memory_limits(ctx->physical, ctx->memory)); !s)
+            return s;
         FrameData& fd = *data;
 
         // The lights each part of the image needs (Phong; render/light_tiles.h). Without culling,
@@ -489,7 +493,13 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& option
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
-Status Renderer::prepare(const Scene& scene, Target target) { return impl_->prepare(scene, target); }
+Status Renderer::prepare(const Scene& scene, Target target) {
+    try {
+        return impl_->prepare(scene, target);
+    } catch (const vk::AllocationError& e) {
+        return runtime_error(e.message); // resource_budget.h refuses what is known to be too big; this is the rest
+    }
+}
 
 Result<Image8> Renderer::draw8() {
     Image8 img(int(impl_->targets.extent.width), int(impl_->targets.extent.height));

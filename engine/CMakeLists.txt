@@ -8,6 +8,8 @@ file(GLOB_RECURSE GLINT_ENGINE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/truth/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp)

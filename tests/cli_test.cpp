@@ -1,5 +1,6 @@
-// The CLI's contract: exit codes (0 done, 2 bad usage or input, 1 other), messages that name the
-// file, the field and what was expected, and never a partial output file.
+// The CLI's contract: exit codes (docs/diff.md's one table: 0 done, 64 bad usage, 65 bad input,
+// 70 runtime, 73 output; 0-4 for --reference), messages that name the file, the field and what
+// was expected, and never a partial output file.
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -29,12 +30,12 @@ protected:
         std::ofstream(p) << text;
         return p;
     }
-    // Renders `scene_text`, expecting exit 2, a message containing every needle, and no output.
+    // Renders `scene_text`, expecting exit 65 (bad input), a message containing every needle, and no output.
     void expect_rejected(const std::string& scene_text, std::initializer_list<std::string> needles) {
         fs::path scene = write("scene.json", scene_text);
         fs::path out = dir / "out.png";
         CliRun r = run_cli("render " + scene.string() + " -o " + out.string());
-        EXPECT_EQ(r.code, 2) << r.out;
+        EXPECT_EQ(r.code, 65) << r.out;
         EXPECT_NE(r.out.find(scene.string()), std::string::npos) << "message should name the file: " << r.out;
         for (const std::string& n : needles) EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
         EXPECT_FALSE(fs::exists(out)) << "no partial output";
@@ -86,11 +87,11 @@ TEST_F(Cli, InfoListsTheChosenDevice) {
 
 TEST_F(Cli, UnknownOptionIsUsageError) {
     CliRun r = run_cli("render x.json -o y.png --shadding flat");
-    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.code, 64);
     EXPECT_NE(r.out.find("--shadding"), std::string::npos) << r.out;
 }
 
-TEST_F(Cli, UnknownCommandIsUsageError) { EXPECT_EQ(run_cli("rendr").code, 2); }
+TEST_F(Cli, UnknownCommandIsUsageError) { EXPECT_EQ(run_cli("rendr").code, 64); }
 
 TEST_F(Cli, BadFlagValuesNameTheFlag) {
     fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
@@ -101,7 +102,7 @@ TEST_F(Cli, BadFlagValuesNameTheFlag) {
                    Case{"--device no-such-gpu", "no-such-gpu"}}) {
         fs::path out = dir / "out.png";
         CliRun r = run_cli("render " + scene.string() + " -o " + out.string() + " " + c.flags);
-        EXPECT_EQ(r.code, 2) << c.flags << ": " << r.out;
+        EXPECT_EQ(r.code, std::string(c.flags).rfind("--device", 0) == 0 ? 65 : 64) << c.flags << ": " << r.out;
         EXPECT_NE(r.out.find(c.needle), std::string::npos) << c.flags << ": " << r.out;
         EXPECT_FALSE(fs::exists(out)) << c.flags;
     }
@@ -109,7 +110,7 @@ TEST_F(Cli, BadFlagValuesNameTheFlag) {
 
 TEST_F(Cli, MissingSceneFileIsInputError) {
     CliRun r = run_cli("render " + (dir / "nope.json").string() + " -o " + (dir / "o.png").string());
-    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.code, 65) << r.out;
     EXPECT_NE(r.out.find("nope.json"), std::string::npos);
 }
 
@@ -204,7 +205,7 @@ TEST_F(Cli, UpdateReferenceIsRefusedWhenCiIsSet) {
     fs::path golden = dir / "golden.png";
     CliRun r = test::run_command("CI=true " + std::string(GLINT_CLI_PATH) + " render " + scene.string() +
                                  " --reference " + golden.string() + " --update-reference 2>&1");
-    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.code, 64) << r.out;
     EXPECT_NE(r.out.find("CI"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(golden));
 }
@@ -259,7 +260,7 @@ TEST_F(Cli, GalleryRendersAContactSheet) {
     EXPECT_TRUE(fs::exists(out));
     CliRun bad = run_cli("gallery " + write("bad.json", R"({"entries": [{"scene": "../x.json"}]})").string() +
                          " --out " + (dir / "no.png").string());
-    EXPECT_EQ(bad.code, 2) << bad.out;
+    EXPECT_EQ(bad.code, 65) << bad.out;
     EXPECT_NE(bad.out.find("entries[0].scene"), std::string::npos) << bad.out;
     EXPECT_FALSE(fs::exists(dir / "no.png"));
 }

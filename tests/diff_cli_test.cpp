@@ -1,5 +1,6 @@
 // `glint diff`'s exit-code contract, case by case (docs/diff.md): 0 pass, 1 warn, 2 fail,
-// 3 size/channel mismatch, 4 unreadable, 5 usage, 6 output not written; and its outputs (--json,
+// 3 size/channel mismatch, 4 unreadable, 64 usage, 73 output not written (the table every
+// command shares); and its outputs (--json,
 // --junit, --out, --side-by-side, --html). Images are generated here and written under
 // GLINT_BINARY_DIR/test-output/diff-<test>/.
 #include "io/image_io.h"
@@ -173,16 +174,16 @@ TEST_F(DiffCli, UnreadableOrMissingInputExitsFour) {
     EXPECT_EQ(diff(a, a, "--mask " + (dir / "nomask.png").string()), 4) << last;
 }
 
-TEST_F(DiffCli, BadUsageExitsFiveNotTwo) {
+TEST_F(DiffCli, BadUsageExits64NotTwo) {
     const std::string a = png("a.png", base_image());
-    EXPECT_EQ(diff(a, a, "--fial 0.1"), 5) << last;
-    EXPECT_EQ(diff(a, "", ""), 5) << last;
-    EXPECT_EQ(diff(a, a, "--fail -1"), 5) << last;
-    EXPECT_EQ(diff(a, a, "--fail-percent 101"), 5) << last;
-    EXPECT_EQ(diff(a, a, "--ignore 1,2,3"), 5) << last;
-    EXPECT_EQ(diff(a, a, "--ignore 5,5,5,9"), 5) << "empty rectangle: " << last;
-    EXPECT_EQ(diff(a, a, "--out diff.jpg"), 5) << last;
-    EXPECT_EQ(diff(a, dir.string()), 5) << "file vs folder: " << last;
+    EXPECT_EQ(diff(a, a, "--fial 0.1"), 64) << last;
+    EXPECT_EQ(diff(a, "", ""), 64) << last;
+    EXPECT_EQ(diff(a, a, "--fail -1"), 64) << last;
+    EXPECT_EQ(diff(a, a, "--fail-percent 101"), 64) << last;
+    EXPECT_EQ(diff(a, a, "--ignore 1,2,3"), 64) << last;
+    EXPECT_EQ(diff(a, a, "--ignore 5,5,5,9"), 64) << "empty rectangle: " << last;
+    EXPECT_EQ(diff(a, a, "--out diff.jpg"), 64) << last;
+    EXPECT_EQ(diff(a, dir.string()), 64) << "file vs folder: " << last;
     CliRun help = run_cli("diff --help");
     EXPECT_EQ(help.code, 0);
     EXPECT_NE(help.out.find("exit codes"), std::string::npos);
@@ -342,10 +343,10 @@ TEST_F(DiffCli, OutWritesAHeatMapWithAScaleBar) {
     EXPECT_EQ(small->height, 8 + scale_bar_height);
 }
 
-TEST_F(DiffCli, UnwritableOutputExitsSix) {
+TEST_F(DiffCli, UnwritableOutputExits73) {
     const std::string a = png("a.png", base_image());
     std::ofstream(dir / "file") << "x";
-    EXPECT_EQ(diff(a, a, "--junit " + (dir / "file" / "j.xml").string()), 6) << last;
+    EXPECT_EQ(diff(a, a, "--junit " + (dir / "file" / "j.xml").string()), 73) << last;
 }
 
 TEST_F(DiffCli, HtmlReportIsSelfContained) {

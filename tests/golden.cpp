@@ -1,9 +1,10 @@
 #include "golden.h"
 
 #include "io/image_io.h"
-#include "metrics/metrics.h"
 #include "report/heatmap.h"
 #include "vk/context.h"
+
+#include <glint/compare.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -71,30 +72,24 @@ Status promote(const Image8& actual, const fs::path& golden, const fs::path& sid
         if (!s) return ::testing::AssertionFailure() << s.error().message;
         return ::testing::AssertionSuccess() << "wrote new golden " << golden;
     }
-    auto expected = read_image(golden);
-    if (!expected) return ::testing::AssertionFailure() << expected.error().message;
-    ImageF got = to_imagef(actual);
-    if (expected->width != got.width || expected->height != got.height)
-        return ::testing::AssertionFailure() << name << ": size " << got.width << "x" << got.height << " but the golden is "
-                                             << expected->width << "x" << expected->height;
-    MetricOptions mo;
-    mo.count_thresholds = policy.count_thresholds();
-    mo.ssim = false;
-    Metrics m = compute_metrics(*expected, got, mo);
-    DiffVerdict v = evaluate(policy, m);
-    if (update && v.code != DiffCode::pass) {
+    // The comparison is compare.h's, as glint diff, glint check and render --reference make it.
+    CompareOptions options;
+    options.policy = policy;
+    options.ssim = false;
+    options.keep_images = true;
+    const Comparison c = compare_with_golden(name, golden, actual, options);
+    if (update && c.code != DiffCode::pass) {
         Status s = promote(actual, golden, sidecar);
         if (!s) return ::testing::AssertionFailure() << s.error().message;
         return ::testing::AssertionSuccess() << "updated golden " << golden;
     }
-    if (v.code == DiffCode::pass || v.code == DiffCode::warn) return ::testing::AssertionSuccess();
+    if (c.code == DiffCode::pass || c.code == DiffCode::warn) return ::testing::AssertionSuccess();
+    if (!c.metrics) return ::testing::AssertionFailure() << name << ": " << diff_code_name(c.code) << ": " << c.reason;
     fs::path diff_path = out_dir / (name + ".diff.png");
-    std::vector<float> err = pixel_error(*expected, got, 3);
-    float scale = auto_scale(err);
-    (void)write_png(diff_path, with_scale_bar(error_heatmap(err, got.width, got.height, scale), scale));
+    (void)write_png(diff_path, with_scale_bar(error_heatmap(c.error, c.actual->width, c.actual->height, c.scale_max), c.scale_max));
     std::ostringstream msg;
-    msg << name << ": " << v.reason << " (max " << m.overall.max_abs * 255 << "/255 at " << m.overall.x << ","
-        << m.overall.y << "); actual " << actual_path << ", diff " << diff_path << ", golden " << golden;
+    msg << name << ": " << c.reason << " (max " << c.metrics->overall.max_abs * 255 << "/255 at " << c.metrics->overall.x
+        << "," << c.metrics->overall.y << "); actual " << actual_path << ", diff " << diff_path << ", golden " << golden;
     return ::testing::AssertionFailure() << msg.str();
 }
 

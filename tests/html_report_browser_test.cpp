@@ -78,8 +78,8 @@ TEST(HtmlReportBrowser, ListsComparisonsFailuresFirstSliderWorksScreenshotNotBla
     ASSERT_EQ(dom.code, 0) << dom.out;
     // Sections in order: failures first (then by name), warnings, passes.
     std::vector<std::string> order;
-    for (size_t p = 0; (p = dom.out.find("data-name=\"", p)) != std::string::npos;) {
-        p += 11;
+    for (size_t p = 0; (p = dom.out.find("<section class=\"comparison", p)) != std::string::npos;) {
+        p = dom.out.find("data-name=\"", p) + 11;
         order.push_back(dom.out.substr(p, dom.out.find('"', p) - p));
     }
     EXPECT_EQ(order, (std::vector<std::string>{"fail.png", "gone.png", "warn.png", "pass.png"})) << dom.out.substr(0, 2000);

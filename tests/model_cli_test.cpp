@@ -1,4 +1,4 @@
-// `glint render MODEL`: model files render directly, and every bad-input class exits with code 2,
+// `glint render MODEL`: model files render directly, and every bad-input class exits with code 65,
 // a message that names the file and what is wrong, and no output file. The bad files are one edit
 // of a good generated file each, written into the build tree.
 #include "model_test_files.h"
@@ -26,14 +26,14 @@ protected:
     void SetUp() override {
         dir = test::fresh_test_dir("model-cli-");
     }
-    // Renders the model file `name` with `bytes`, expecting exit 2, the file's name and every
+    // Renders the model file `name` with `bytes`, expecting exit 65 (bad input), the file's name and every
     // needle in the message, and no output.
     void expect_rejected(const std::string& name, const std::string& bytes, std::initializer_list<std::string> needles) {
         fs::path model = dir / name;
         test::write_file(model, bytes);
         fs::path out = dir / "out.png";
         CliRun r = run_cli("render " + model.string() + " -o " + out.string() + " --size 32x32");
-        EXPECT_EQ(r.code, 2) << r.out;
+        EXPECT_EQ(r.code, 65) << r.out;
         EXPECT_NE(r.out.find("glint: " + model.string()), std::string::npos) << "message should name the file: " << r.out;
         for (const std::string& n : needles) EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
         EXPECT_FALSE(fs::exists(out)) << "no partial output";
@@ -149,7 +149,7 @@ TEST_F(ModelCli, RejectsUnsupportedModelExtensionAsAScene) {
     // Anything that is not .gltf/.glb/.obj is read as a scene file.
     fs::path out = dir / "o.png";
     CliRun r = run_cli("render " + (dir / "nope.gltf").string() + " -o " + out.string());
-    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.code, 65) << r.out;
     EXPECT_NE(r.out.find("nope.gltf: cannot open the model file: no such file"), std::string::npos) << r.out;
 }
 

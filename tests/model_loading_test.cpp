@@ -1,6 +1,6 @@
 // Model files: the shared glTF samples, the KHR_lights_punctual mapping evaluated on a plane, node
 // transforms, strips and fans, OBJ polygons and materials, and the file-access rules. The CLI's
-// side of bad input (exit code 2, message, no output) is tests/model_cli_test.cpp.
+// side of bad input (exit code 65, message, no output) is tests/model_cli_test.cpp.
 #include "io/model.h"
 #include "io/model_scene.h"
 #include "io/scene_json.h"

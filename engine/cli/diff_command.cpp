@@ -7,12 +7,10 @@
 #include "cli/diff_flags.h"
 
 #include "io/image_io.h"
-#include "metrics/diff_policy.h"
-#include "metrics/metrics.h"
 #include "report/heatmap.h"
-#include "report/html_report.h"
 
-#include <nlohmann/json.hpp>
+#include <glint/compare.h>
+#include <glint/compare_report.h>
 
 #include <algorithm>
 #include <chrono>
@@ -50,10 +48,6 @@ const std::vector<OptionSpec> kSpecs = [] {
     return all;
 }();
 
-const char* kExitCodes =
-    "exit codes (the highest of all comparisons wins):\n"
-    "  0 pass   1 warning   2 failure (also: a file missing from one folder, a NaN/Inf that differs)\n"
-    "  3 size or channel-layout mismatch   4 unreadable or missing input   5 bad usage   6 an output could not be written\n";
 
 constexpr int kUsageCode = int(DiffCode::usage);
 
@@ -62,68 +56,13 @@ int usage_error(const std::string& message) {
     return kUsageCode;
 }
 
-struct Rect {
-    int x0, y0, x1, y1;
-};
-
-// Channel layout of an image file, from its header: what read_image's RGBA cannot tell.
-struct Layout {
-    bool colour = true;
-    bool alpha = false;
-};
-
-// PNG: colour type in IHDR, and a tRNS chunk before IDAT means alpha (read_image expands it).
-// PFM: "PF" is RGB, "Pf" grey. Reads only the first 64 KiB; unknown layouts read as RGB.
-Layout probe_layout(const fs::path& path) {
-    Layout l;
-    std::ifstream in(path, std::ios::binary);
-    std::vector<uint8_t> b(65536);
-    in.read(reinterpret_cast<char*>(b.data()), std::streamsize(b.size()));
-    b.resize(size_t(in.gcount()));
-    if (b.size() >= 2 && b[0] == 'P' && (b[1] == 'F' || b[1] == 'f')) {
-        l.colour = b[1] == 'F';
-        return l;
-    }
-    if (b.size() < 33 || b[1] != 'P' || b[2] != 'N' || b[3] != 'G') return l;
-    const int type = b[25];
-    l.colour = (type & 2) != 0;
-    l.alpha = (type & 4) != 0;
-    for (size_t pos = 8; pos + 8 <= b.size();) {
-        const uint32_t len = uint32_t(b[pos]) << 24 | uint32_t(b[pos + 1]) << 16 | uint32_t(b[pos + 2]) << 8 | b[pos + 3];
-        const std::string tag(reinterpret_cast<const char*>(&b[pos + 4]), 4);
-        if (tag == "IDAT") break;
-        if (tag == "tRNS") l.alpha = true;
-        pos += 12 + size_t(len);
-    }
-    return l;
-}
-
-bool alpha_is_opaque(const ImageF& image) {
-    for (size_t i = 3; i < image.rgba.size(); i += 4)
-        if (image.rgba[i] != 1.0f) return false;
-    return true;
-}
-
-std::string layout_name(const Layout& l) { return std::string(l.colour ? "RGB" : "grey") + (l.alpha ? "+alpha" : ""); }
-
 struct Options {
     DiffPolicy policy;
     bool metric = false, json = false;
     std::optional<fs::path> junit, mask, out, side_by_side, html;
-    std::vector<Rect> ignore;
+    std::vector<IgnoreRect> ignore;
     int threads = 0;
     bool need_ssim() const { return metric || json || junit || html; }
-};
-
-struct Comparison {
-    std::string name;
-    fs::path expected, actual;
-    DiffCode code = DiffCode::pass;
-    std::string reason;
-    std::optional<Metrics> metrics;
-    DiffVerdict verdict;
-    double seconds = 0.0;
-    ReportEntry report; // filled only for --html
 };
 
 // Output paths: the given file for a single pair; inside the given folder for folder pairs.
@@ -140,98 +79,32 @@ Status write_image8(const fs::path& path, const Image8& image) {
     return write_png(path, image);
 }
 
-// Compares one pair; never throws for bad input, the result says what happened.
+// Compares one pair (compare.h) and writes its --out / --side-by-side pictures.
 Comparison compare(const std::string& name, const fs::path& a, const fs::path& b, const Options& o,
                    const std::optional<ImageF>& mask_image, bool folder_mode, bool& output_failed) {
-    const auto start = std::chrono::steady_clock::now();
-    Comparison c;
-    c.name = name;
-    c.expected = a;
-    c.actual = b;
-    auto done = [&](DiffCode code, std::string reason) {
-        c.code = code;
-        c.reason = std::move(reason);
-        c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return c;
-    };
-    Result<ImageF> ea = read_image(a);
-    if (!ea) return done(DiffCode::unreadable, ea.error().message);
-    Result<ImageF> eb = read_image(b);
-    if (!eb) return done(DiffCode::unreadable, eb.error().message);
-    const ImageF& ia = *ea;
-    const ImageF& ib = *eb;
-    if (ia.width != ib.width || ia.height != ib.height)
-        return done(DiffCode::mismatch, "sizes differ: " + a.string() + " is " + std::to_string(ia.width) + "x" +
-                                            std::to_string(ia.height) + ", " + b.string() + " is " +
-                                            std::to_string(ib.width) + "x" + std::to_string(ib.height));
-    // An alpha channel that is 1 everywhere is the same picture as no alpha (glint's PNGs are
-    // RGBA with opaque alpha; PFM has none), so only a real alpha makes a layout differ.
-    Layout la = probe_layout(a), lb = probe_layout(b);
-    if (la.alpha && alpha_is_opaque(ia)) la.alpha = false;
-    if (lb.alpha && alpha_is_opaque(ib)) lb.alpha = false;
-    if (la.colour != lb.colour || la.alpha != lb.alpha)
-        return done(DiffCode::mismatch, "channel layouts differ: " + a.string() + " is " + layout_name(la) + ", " +
-                                            b.string() + " is " + layout_name(lb));
-
-    std::vector<uint8_t> mask;
-    if (mask_image || !o.ignore.empty()) {
-        mask.assign(size_t(ia.width) * size_t(ia.height), 0);
-        if (mask_image) {
-            if (mask_image->width != ia.width || mask_image->height != ia.height)
-                return done(DiffCode::mismatch, "the --mask image is " + std::to_string(mask_image->width) + "x" +
-                                                    std::to_string(mask_image->height) + ", the images are " +
-                                                    std::to_string(ia.width) + "x" + std::to_string(ia.height));
-            for (size_t i = 0; i < mask.size(); ++i) {
-                const float* p = &mask_image->rgba[i * 4];
-                mask[i] = std::max({p[0], p[1], p[2]}) >= 0.5f ? 1 : 0;
-            }
-        }
-        for (const Rect& r : o.ignore)
-            for (int y = std::max(r.y0, 0); y < std::min(r.y1, ia.height); ++y)
-                for (int x = std::max(r.x0, 0); x < std::min(r.x1, ia.width); ++x) mask[size_t(y) * size_t(ia.width) + size_t(x)] = 1;
-    }
-    const std::vector<uint8_t>* maskp = mask.empty() ? nullptr : &mask;
-
-    MetricOptions mo;
-    mo.channels = la.alpha ? 4 : 3;
-    mo.mask = maskp;
-    mo.threads = o.threads;
-    mo.ssim = o.need_ssim();
-    mo.count_thresholds = o.policy.count_thresholds();
-    c.metrics = compute_metrics(ia, ib, mo);
-    c.verdict = evaluate(o.policy, *c.metrics);
-
-    if (o.out || o.side_by_side || o.html) {
-        const std::vector<float> err = pixel_error(ia, ib, mo.channels, maskp, o.threads);
-        const float scale = auto_scale(err);
-        const Image8 map = error_heatmap(err, ia.width, ia.height, scale, maskp);
+    CompareOptions co;
+    co.policy = o.policy;
+    co.mask = mask_image ? &*mask_image : nullptr;
+    co.ignore = o.ignore;
+    co.threads = o.threads;
+    co.ssim = o.need_ssim();
+    co.keep_images = o.out || o.side_by_side || o.html;
+    Comparison c = compare_files(name, a, b, co);
+    if (c.expected && c.actual && (o.out || o.side_by_side)) {
+        const Image8 map = error_heatmap(c.error, c.actual->width, c.actual->height, c.scale_max,
+                                         c.mask.empty() ? nullptr : &c.mask);
         auto emit = [&](const fs::path& path, const Image8& image) {
             if (Status s = write_image8(path, image); !s) {
                 std::fprintf(stderr, "glint diff: %s\n", s.error().message.c_str());
                 output_failed = true;
             }
         };
-        if (o.out) emit(output_path(*o.out, name, folder_mode, ".diff.png"), with_scale_bar(map, scale));
-        if (o.side_by_side) emit(output_path(*o.side_by_side, name, folder_mode, ".sbs.png"), side_by_side(ia, ib, map, scale));
-        if (o.html) {
-            auto encode = [&](const Image8& image) {
-                Result<std::vector<uint8_t>> bytes = png_bytes(image);
-                if (!bytes) {
-                    std::fprintf(stderr, "glint diff: %s\n", bytes.error().message.c_str());
-                    output_failed = true;
-                    return std::vector<uint8_t>{};
-                }
-                return std::move(*bytes);
-            };
-            c.report.expected_png = encode(to_display(ia));
-            c.report.actual_png = encode(to_display(ib));
-            c.report.diff_png = encode(map);
-            c.report.scale_max = scale;
-            c.report.width = ia.width;
-            c.report.height = ia.height;
-        }
+        if (o.out) emit(output_path(*o.out, name, folder_mode, ".diff.png"), with_scale_bar(map, c.scale_max));
+        if (o.side_by_side)
+            emit(output_path(*o.side_by_side, name, folder_mode, ".sbs.png"),
+                 side_by_side(*c.expected, *c.actual, map, c.scale_max));
     }
-    return done(c.verdict.code, c.verdict.reason);
+    return c;
 }
 
 // Image files under `root`, as relative paths with '/' separators, sorted.
@@ -284,90 +157,6 @@ void print_metrics(const Metrics& m) {
                     m.nonfinite_x, m.nonfinite_y);
 }
 
-// JSON numbers: nlohmann writes inf and NaN as null; the schema says so (docs/diff.md).
-nlohmann::json channel_json(const ChannelStats& c) {
-    return {{"mean_abs", c.mean_abs}, {"max_abs", c.max_abs}, {"rmse", c.rmse}, {"psnr", c.psnr},
-            {"x", c.x}, {"y", c.y}, {"expected", c.expected}, {"actual", c.actual}};
-}
-
-nlohmann::json tier_json(const DiffTier& t) {
-    return {{"threshold", t.threshold}, {"percent", t.percent}, {"allowed_pixels", t.allowed_pixels}, {"hard", t.hard}};
-}
-
-nlohmann::json comparison_json(const Comparison& c) {
-    nlohmann::json j = {{"name", c.name}, {"expected", c.expected.string()}, {"actual", c.actual.string()},
-                        {"verdict", diff_code_name(c.code)}, {"exit_code", int(c.code)}, {"reason", c.reason},
-                        {"seconds", c.seconds}, {"metrics", nullptr}};
-    if (c.metrics) {
-        const Metrics& m = *c.metrics;
-        nlohmann::json per = nlohmann::json::array();
-        for (int k = 0; k < m.channels; ++k) per.push_back(channel_json(m.channel[size_t(k)]));
-        j["metrics"] = {{"width", m.width}, {"height", m.height}, {"channels", m.channels},
-                        {"compared_pixels", m.compared_pixels}, {"mean_abs", m.overall.mean_abs},
-                        {"max_abs", m.overall.max_abs}, {"rmse", m.overall.rmse}, {"psnr", m.overall.psnr},
-                        {"ssim", m.ssim}, {"over_1_255", m.over_1_255}, {"over_8_255", m.over_8_255},
-                        {"nonfinite_pixels", m.nonfinite_pixels},
-                        {"pixels_over_fail", c.verdict.over_fail}, {"pixels_over_warn", c.verdict.over_warn},
-                        {"worst", {{"x", m.overall.x}, {"y", m.overall.y}, {"channel", m.overall.channel},
-                                   {"expected", m.worst_expected}, {"actual", m.worst_actual}}},
-                        {"per_channel", per}};
-    }
-    return j;
-}
-
-std::string xml_escape(const std::string& s) {
-    std::string out;
-    for (char ch : s) {
-        switch (ch) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        default:
-            // XML 1.0 forbids most control characters even escaped; drop them.
-            if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\n' || ch == '\t') out += ch;
-        }
-    }
-    return out;
-}
-
-// JUnit XML as Jenkins, GitLab and GitHub reporters read it: fail, mismatch and missing files are
-// <failure>; unreadable inputs are <error>; a warning passes with the reason in <system-out>.
-std::string junit_xml(const std::vector<Comparison>& cs) {
-    size_t failures = 0, errors = 0;
-    double total = 0.0;
-    for (const Comparison& c : cs) {
-        if (c.code == DiffCode::unreadable) ++errors;
-        else if (c.code != DiffCode::pass && c.code != DiffCode::warn) ++failures;
-        total += c.seconds;
-    }
-    std::ostringstream s;
-    s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"glint diff\" tests=\"" << cs.size()
-      << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\"" << total << "\">\n"
-      << "  <testsuite name=\"glint diff\" tests=\"" << cs.size() << "\" failures=\"" << failures << "\" errors=\""
-      << errors << "\" skipped=\"0\" time=\"" << total << "\">\n";
-    for (const Comparison& c : cs) {
-        s << "    <testcase classname=\"glint.diff\" name=\"" << xml_escape(c.name) << "\" time=\"" << c.seconds << "\"";
-        std::string detail = "expected " + c.expected.string() + "\nactual " + c.actual.string() + "\n" + c.reason;
-        if (c.code == DiffCode::pass) {
-            s << "/>\n";
-            continue;
-        }
-        s << ">\n";
-        if (c.code == DiffCode::warn)
-            s << "      <system-out>WARN: " << xml_escape(detail) << "</system-out>\n";
-        else if (c.code == DiffCode::unreadable)
-            s << "      <error type=\"UNREADABLE\" message=\"" << xml_escape(c.reason) << "\">" << xml_escape(detail) << "</error>\n";
-        else
-            s << "      <failure type=\"" << diff_code_name(c.code) << "\" message=\"" << xml_escape(c.reason) << "\">"
-              << xml_escape(detail) << "</failure>\n";
-        s << "    </testcase>\n";
-    }
-    s << "  </testsuite>\n</testsuites>\n";
-    return s.str();
-}
-
 Status write_text(const fs::path& path, const std::string& text) {
     std::error_code ec;
     if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
@@ -378,8 +167,8 @@ Status write_text(const fs::path& path, const std::string& text) {
 
 // --ignore may repeat, which the shared parser refuses for valued options, so it is taken out of
 // argv first. Accepts "--ignore V" and "--ignore=V".
-Result<std::vector<Rect>> take_ignores(std::vector<std::string>& argv) {
-    std::vector<Rect> rects;
+Result<std::vector<IgnoreRect>> take_ignores(std::vector<std::string>& argv) {
+    std::vector<IgnoreRect> rects;
     std::vector<std::string> rest;
     for (size_t i = 0; i < argv.size(); ++i) {
         std::string v;
@@ -396,7 +185,7 @@ Result<std::vector<Rect>> take_ignores(std::vector<std::string>& argv) {
             rest.push_back(argv[i]);
             continue;
         }
-        Rect r{};
+        IgnoreRect r{};
         int* fields[4] = {&r.x0, &r.y0, &r.x1, &r.y1};
         std::stringstream ss(v);
         std::string part;
@@ -416,7 +205,7 @@ Result<std::vector<Rect>> take_ignores(std::vector<std::string>& argv) {
     return rects;
 }
 
-Result<Options> parse_options(const Args& args, std::vector<Rect> ignores) {
+Result<Options> parse_options(const Args& args, std::vector<IgnoreRect> ignores) {
     Options o;
     o.ignore = std::move(ignores);
     auto policy = parse_diff_policy(args);
@@ -445,7 +234,7 @@ Result<Options> parse_options(const Args& args, std::vector<Rect> ignores) {
 
 int run_diff(const std::vector<std::string>& argv_in) {
     std::vector<std::string> argv = argv_in;
-    Result<std::vector<Rect>> ignores = take_ignores(argv);
+    Result<std::vector<IgnoreRect>> ignores = take_ignores(argv);
     if (!ignores) return usage_error(ignores.error().message);
     Result<Args> parsed = parse_args(argv, kSpecs, "glint diff");
     if (!parsed) return usage_error(parsed.error().message);
@@ -460,7 +249,7 @@ int run_diff(const std::vector<std::string>& argv_in) {
                                kSpecs)
                        .c_str(),
                    stdout);
-        std::fputs(kExitCodes, stdout);
+        std::fputs(exit_code_help(), stdout);
         return 0;
     }
     if (args.positional.size() != 2) return usage_error("expected two inputs: EXPECTED ACTUAL");
@@ -497,13 +286,8 @@ int run_diff(const std::vector<std::string>& argv_in) {
         all.insert(nb.begin(), nb.end());
         for (const std::string& name : all) {
             if (!na.count(name) || !nb.count(name)) {
-                Comparison c;
-                c.name = name;
-                c.expected = a / name;
-                c.actual = b / name;
-                c.code = DiffCode::fail;
-                c.reason = "missing in " + (na.count(name) ? b : a).string();
-                results.push_back(std::move(c));
+                results.push_back(no_comparison(name, (a / name).string(), (b / name).string(), DiffCode::fail,
+                                                 "missing in " + (na.count(name) ? b : a).string()));
                 continue;
             }
             results.push_back(compare(name, a / name, b / name, o, mask_image, true, output_failed));
@@ -537,21 +321,20 @@ int run_diff(const std::vector<std::string>& argv_in) {
     }
 
     if (o.junit)
-        if (Status s = write_text(*o.junit, junit_xml(results)); !s) {
+        if (Status s = write_text(*o.junit, junit_xml(results, "glint diff", "glint.diff")); !s) {
             std::fprintf(stderr, "glint diff: %s\n", s.error().message.c_str());
             output_failed = true;
         }
     if (o.html) {
         std::vector<ReportEntry> entries;
-        for (Comparison& c : results) {
-            ReportEntry e = std::move(c.report);
-            e.name = c.name;
-            e.expected_path = c.expected.string();
-            e.actual_path = c.actual.string();
-            e.code = c.code;
-            e.reason = c.reason;
-            e.metrics = c.metrics;
-            entries.push_back(std::move(e));
+        for (const Comparison& c : results) {
+            Result<ReportEntry> e = report_entry(c);
+            if (!e) {
+                std::fprintf(stderr, "glint diff: %s\n", e.error().message.c_str());
+                output_failed = true;
+                continue;
+            }
+            entries.push_back(std::move(*e));
         }
         if (Status s = write_text(*o.html, html_report(std::move(entries), "glint diff " + a.string() + " " + b.string())); !s) {
             std::fprintf(stderr, "glint diff: %s\n", s.error().message.c_str());
@@ -560,16 +343,7 @@ int run_diff(const std::vector<std::string>& argv_in) {
     }
     if (output_failed) worst = int(DiffCode::output);
 
-    if (o.json) {
-        nlohmann::json j;
-        j["exit_code"] = worst;
-        j["verdict"] = diff_code_name(DiffCode(worst));
-        j["policy"] = {{"fail", tier_json(o.policy.fail)},
-                       {"warn", o.policy.warn_enabled ? tier_json(o.policy.warn) : nlohmann::json(nullptr)}};
-        j["comparisons"] = nlohmann::json::array();
-        for (const Comparison& c : results) j["comparisons"].push_back(comparison_json(c));
-        std::printf("%s\n", j.dump(2).c_str());
-    }
+    if (o.json) std::fputs(diff_json(results, o.policy, DiffCode(worst)).c_str(), stdout);
     return worst;
 }
 

@@ -8,6 +8,7 @@
 #include <glint/renderer.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdio>
 
 namespace glint::cli {
@@ -16,6 +17,7 @@ namespace {
 
 const std::vector<OptionSpec> kSpecs = {
     {"--out", "-o", "OUT.png", "contact sheet to write (default gallery.png)"},
+    {"--out-dir", "", "DIR", "also write each cell's image, at the cell's size, as DIR/NN-<scene>.png"},
     {"--device", "", "NAME|INDEX", "Vulkan device (default: lavapipe)"},
     {"--quiet", "-q", "", "print nothing on success"},
 };
@@ -24,7 +26,7 @@ const std::vector<OptionSpec> kSpecs = {
 
 int run_gallery(const std::vector<std::string>& argv) {
     auto parsed = parse_args(argv, kSpecs, "glint gallery");
-    if (!parsed) return report(parsed.error());
+    if (!parsed) return report_usage(parsed.error());
     const Args& args = *parsed;
     if (args.help) {
         std::fputs(format_help("glint gallery [GALLERY.json] [--out gallery.png]",
@@ -33,7 +35,7 @@ int run_gallery(const std::vector<std::string>& argv) {
                                kSpecs).c_str(), stdout);
         return 0;
     }
-    if (args.positional.size() > 1) return report(input_error("glint gallery: expected at most one gallery file"));
+    if (args.positional.size() > 1) return report_usage(input_error("glint gallery: expected at most one gallery file"));
     std::string spec_path = args.positional.empty() ? "scenes/gallery.json" : args.positional[0];
     std::string out = args.get("--out").value_or("gallery.png");
     auto spec = load_gallery_spec(spec_path);
@@ -59,7 +61,21 @@ int run_gallery(const std::vector<std::string>& argv) {
         cells.push_back({std::move(img.value()), spec->entries[i].label});
     }
     Image8 sheet = contact_sheet(spec->title, cells, spec->columns, spec->cell_width, spec->cell_height);
-    if (Status s = write_png(out, sheet); !s) return report(s.error());
+    if (auto dir = args.get("--out-dir")) {
+        // NN is the entry's position (two digits at least), so two entries of one scene never
+        // collide and a listing sorts like the sheet reads.
+        std::error_code ec;
+        std::filesystem::create_directories(*dir, ec);
+        if (ec) return report_output(runtime_error("cannot create " + *dir + ": " + ec.message()));
+        for (size_t i = 0; i < cells.size(); ++i) {
+            char index[32];
+            std::snprintf(index, sizeof index, "%02zu-", i + 1);
+            const std::filesystem::path file =
+                std::filesystem::path(*dir) / (index + spec->entries[i].scene.stem().string() + ".png");
+            if (Status s = write_png(file, cells[i].image); !s) return report_output(s.error());
+        }
+    }
+    if (Status s = write_png(out, sheet); !s) return report_output(s.error());
     if (!args.has("--quiet"))
         std::printf("%s: %zu scenes rendered in %.0f ms (%.1f frames/s) -> %s\n", spec_path.c_str(), scenes.size(),
                     total_ms, 1000.0 * scenes.size() / std::max(total_ms, 1e-9), out.c_str());

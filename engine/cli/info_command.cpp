@@ -12,7 +12,7 @@ int run_info(const std::vector<std::string>& argv) {
         {"--device", "", "NAME|INDEX", "mark which device `glint render --device` would pick"},
     };
     auto args = parse_args(argv, specs, "glint info");
-    if (!args) return report(args.error());
+    if (!args) return report_usage(args.error());
     if (args->help) {
         std::fputs(format_help("glint info [--device NAME|INDEX]",
                                "Lists the Vulkan devices glint sees, the one it would choose and why the others "

@@ -1,5 +1,6 @@
 // glint: renders scenes with the classic local illumination model on Vulkan (lavapipe by default).
 #include "cli/commands.h"
+#include "metrics/diff_policy.h"
 
 #include <cstdio>
 #include <cstring>
@@ -14,22 +15,24 @@ const char* kUsage =
     "  truth SCENE -o OUT.png    the ground truth: exact surfaces, area lights integrated (CPU)\n"
     "  sweep SCENE --out DIR     speed vs accuracy over shading x tessellation x area samples\n"
     "  gallery [GALLERY.json]    the lecture's figures as one labelled contact sheet\n"
-    "  diff EXPECTED ACTUAL      compare images or folders of images (own exit codes: see glint diff --help)\n"
+    "  diff EXPECTED ACTUAL      compare images or folders of images\n"
+    "  check SUITE.json          a golden-image suite in one process: JSON/JUnit/HTML, shards, merge\n"
     "  info                      Vulkan devices, driver, versions and the limits that matter\n"
     "\n"
-    "`glint <command> --help` describes a command. Exit codes: 0 done, 2 bad usage or input, 1 other failures.\n";
+    "`glint <command> --help` describes a command.\n";
 
 } // namespace
 
 int main(int argc, char** argv) {
     if (argc < 2) {
         std::fputs(kUsage, stderr);
-        return 2;
+        return int(glint::DiffCode::usage);
     }
     std::string command = argv[1];
     std::vector<std::string> rest(argv + 2, argv + argc);
     if (command == "--help" || command == "-h" || command == "help") {
         std::fputs(kUsage, stdout);
+        std::fputs(glint::cli::exit_code_help(), stdout);
         return 0;
     }
     if (command == "--version") {
@@ -42,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "truth") return glint::cli::run_truth(rest);
     if (command == "gallery") return glint::cli::run_gallery(rest);
     if (command == "sweep") return glint::cli::run_sweep(rest);
+    if (command == "check") return glint::cli::run_check(rest);
     std::fprintf(stderr, "glint: unknown command '%s'\n\n%s", command.c_str(), kUsage);
-    return 2;
+    return int(glint::DiffCode::usage);
 }

@@ -7,6 +7,8 @@
 #include "accuracy/sweep.h"
 #include "io/image_io.h"
 #include "metrics/diff_policy.h"
+
+#include <glint/compare.h>
 #include "truth/ground_truth.h"
 
 #include <glint/renderer.h>
@@ -23,6 +25,7 @@ namespace {
 
 const std::vector<OptionSpec> kOwnSpecs = {
     {"--output", "-o", "OUT.png", "PNG to write (8-bit RGBA, linear unless --srgb)"},
+    {"--out-dir", "", "DIR", "batch: render every SCENE given, in one process, to DIR/<scene name>.png"},
     {"--float", "", "OUT.pfm", "also write a float image (PFM, linear, clamped to [0,1])"},
     {"--quality", "", "MODE", "auto: the cheapest shading/tessellation/area samples under --tolerance"},
     {"--tolerance", "", "E", "with --quality auto: mean abs error vs the ground truth, 1/255 units (default 1)"},
@@ -48,56 +51,41 @@ bool env_on(const char* name) {
     return v && *v && std::string(v) != "0" && std::string(v) != "false";
 }
 
-// The --reference step: exit codes as glint diff (0 pass, 1 warn, 2 fail, 3 mismatch, 4 missing
-// or unreadable golden).
+// The --reference step, through compare.h: 0 pass, 1 warn, 2 fail, 3 mismatch, 4 missing or
+// unreadable golden (as glint diff); 73 when an updated golden cannot be written.
 int compare_with_reference(const Image8& image, const std::filesystem::path& golden, const DiffPolicy& policy,
                            bool update, bool quiet) {
-    bool ci = env_on("CI");
-    if (update && ci) {
-        std::fprintf(stderr, "glint: --update-reference refused: CI is set, and a CI run must never write goldens\n");
-        return int(DiffCode::fail);
-    }
     auto write_golden = [&](const char* what) {
-        if (Status s = write_png(golden, image, 9); !s) return report(s.error());
+        if (Status s = write_png(golden, image, 9); !s) return report_output(s.error());
         if (!quiet) std::printf("%s reference %s\n", what, golden.string().c_str());
         return 0;
     };
-    if (!std::filesystem::exists(golden)) {
-        if (update) return write_golden("wrote new");
-        std::fprintf(stderr, "glint: %s: the reference does not exist (look at the render, then add "
-                             "--update-reference to write it)\n", golden.string().c_str());
-        return int(DiffCode::unreadable);
+    CompareOptions options;
+    options.policy = policy;
+    options.ssim = false;
+    Comparison c = compare_with_golden("render", golden, image, options);
+    std::error_code ec;
+    if (update && !std::filesystem::exists(golden, ec)) return write_golden("wrote new");
+    if (update && c.code != DiffCode::pass) return write_golden("updated");
+    if (!c.metrics) {
+        std::fprintf(stderr, "glint: %s: %s%s\n", golden.string().c_str(), c.reason.c_str(),
+                     c.code == DiffCode::unreadable && !std::filesystem::exists(golden, ec)
+                         ? " (look at the render, then add --update-reference to write it)"
+                         : "");
+        return int(c.code);
     }
-    auto expected = read_image(golden);
-    if (!expected) {
-        std::fprintf(stderr, "glint: %s\n", expected.error().message.c_str());
-        return int(DiffCode::unreadable);
-    }
-    ImageF actual = to_imagef(image);
-    if (expected->width != actual.width || expected->height != actual.height) {
-        if (update) return write_golden("replaced");
-        std::fprintf(stderr, "glint: %s is %dx%d, the render is %dx%d\n", golden.string().c_str(), expected->width,
-                     expected->height, actual.width, actual.height);
-        return int(DiffCode::mismatch);
-    }
-    MetricOptions mo;
-    mo.count_thresholds = policy.count_thresholds();
-    mo.ssim = false;
-    Metrics m = compute_metrics(*expected, actual, mo);
-    DiffVerdict v = evaluate(policy, m);
-    if (v.code != DiffCode::pass && update) return write_golden("updated");
-    if (!quiet || v.code != DiffCode::pass)
-        std::fprintf(v.code == DiffCode::pass ? stdout : stderr, "%s: %s against %s: max %.2f/255 at %d,%d%s%s\n",
-                     diff_code_name(v.code), "render", golden.string().c_str(), m.overall.max_abs * 255, m.overall.x,
-                     m.overall.y, v.reason.empty() ? "" : "; ", v.reason.c_str());
-    return int(v.code);
+    if (!quiet || c.code != DiffCode::pass)
+        std::fprintf(c.code == DiffCode::pass ? stdout : stderr, "%s: %s against %s: max %.2f/255 at %d,%d%s%s\n",
+                     diff_code_name(c.code), "render", golden.string().c_str(), c.metrics->overall.max_abs * 255,
+                     c.metrics->overall.x, c.metrics->overall.y, c.reason.empty() ? "" : "; ", c.reason.c_str());
+    return int(c.code);
 }
 
 } // namespace
 
 int run_render(const std::vector<std::string>& argv) {
     auto parsed = parse_args(argv, kSpecs, "glint render");
-    if (!parsed) return report(parsed.error());
+    if (!parsed) return report_usage(parsed.error());
     const Args& args = *parsed;
     if (args.help) {
         std::fputs(format_help("glint render SCENE -o OUT.png [options]",
@@ -105,41 +93,48 @@ int run_render(const std::vector<std::string>& argv) {
                                "with Vulkan and writes a PNG and/or a float image. A model file gets a camera framing "
                                "it and, if it has no lights, a default light rig (docs/scene-format.md). Options "
                                "override the scene file. Output files are written whole or not at all.\n\n"
-                               "Exit codes: 0 done, 2 bad usage or input, 1 other failures; with --reference, the "
-                               "comparison's: 0 pass, 1 warning, 2 failure, 3 size mismatch, 4 missing or unreadable "
-                               "reference (as glint diff).",
+                               "With --out-dir, renders every SCENE given (glint render a.json b.json ... --out-dir "
+                               "DIR) in one process, sharing the device and pipelines. With --reference, the exit "
+                               "code is the comparison's, as glint diff's.",
                                kSpecs).c_str(), stdout);
+        std::fputs(exit_code_help(), stdout);
         return 0;
     }
+    if (args.has("--out-dir")) return run_render_batch(args);
     if (args.positional.size() != 1)
-        return report(input_error("glint render: expected exactly one scene file (see glint render --help)"));
+        return report_usage(input_error("glint render: expected exactly one scene file (see glint render --help; "
+                                        "several scenes need --out-dir DIR)"));
     auto png = args.get("--output");
     auto pfm = args.get("--float");
     auto reference = args.get("--reference");
     if (!png && !pfm && !reference)
-        return report(input_error("glint render: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
-    if (png) if (Status s = check_extension("-o", *png, ".png"); !s) return report(s.error());
-    if (pfm) if (Status s = check_extension("--float", *pfm, ".pfm"); !s) return report(s.error());
-    if (reference) if (Status s = check_extension("--reference", *reference, ".png"); !s) return report(s.error());
+        return report_usage(input_error("glint render: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
+    if (png) if (Status s = check_extension("-o", *png, ".png"); !s) return report_usage(s.error());
+    if (pfm) if (Status s = check_extension("--float", *pfm, ".pfm"); !s) return report_usage(s.error());
+    if (reference) if (Status s = check_extension("--reference", *reference, ".png"); !s) return report_usage(s.error());
     if (args.has("--update-reference") && !reference)
-        return report(input_error("glint render: --update-reference needs --reference GOLDEN.png"));
+        return report_usage(input_error("glint render: --update-reference needs --reference GOLDEN.png"));
     auto policy = parse_diff_policy(args);
-    if (!policy) return report(policy.error());
+    if (!policy) return report_usage(policy.error());
     bool quiet = args.has("--quiet");
     bool auto_quality = false;
     AutoQualityOptions aq;
     if (auto v = args.get("--quality")) {
         if (*v != "auto" && *v != "scene")
-            return report(input_error("--quality: expected auto | scene, got '" + *v + "'"));
+            return report_usage(input_error("--quality: expected auto | scene, got '" + *v + "'"));
         auto_quality = *v == "auto";
     }
     if (auto v = args.get("--tolerance")) {
-        if (!auto_quality) return report(input_error("--tolerance goes with --quality auto"));
+        if (!auto_quality) return report_usage(input_error("--tolerance goes with --quality auto"));
         auto e = parse_double(*v, "--tolerance", 1e-3, 255.0);
-        if (!e) return report(e.error());
+        if (!e) return report_usage(e.error());
         aq.tolerance = *e;
     }
 
+    if (args.has("--update-reference") && env_on("CI"))
+        return report_usage(input_error("glint render: --update-reference refused: CI is set, and a CI run must never "
+                                        "write goldens"));
+    if (Status s = check_scene_flags(args); !s) return report_usage(s.error());
     auto scene = load_scene_with_flags(args.positional[0], args, quiet);
     if (!scene) return report(scene.error());
 
@@ -180,8 +175,8 @@ int run_render(const std::vector<std::string>& argv) {
         if (!png && !reference) stats = r.stats();
     }
     auto t_write = Clock::now();
-    if (png) if (Status s = write_png(*png, *image8); !s) return finish(report(s.error()));
-    if (pfm) if (Status s = write_pfm(*pfm, *imagef); !s) return finish(report(s.error()));
+    if (png) if (Status s = write_png(*png, *image8); !s) return finish(report_output(s.error()));
+    if (pfm) if (Status s = write_pfm(*pfm, *imagef); !s) return finish(report_output(s.error()));
     double write_ms = ms_since(t_write);
     if (!quiet) {
         // Where a process's time goes: device creation, scene upload + pipeline, the frame

@@ -97,6 +97,13 @@ std::vector<OptionSpec> concat(std::vector<OptionSpec> a, const std::vector<Opti
     return a;
 }
 
+Status check_scene_flags(const Args& args) {
+    LoadOptions load;
+    if (Status s = set_enum<Compat>(args, "--compat", load.compat, {{"gl", Compat::gl}, {"none", Compat::none}}); !s) return s;
+    Scene scratch;
+    return apply_flags(args, scratch);
+}
+
 Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet) {
     LoadOptions load;
     if (Status s = set_enum<Compat>(args, "--compat", load.compat, {{"gl", Compat::gl}, {"none", Compat::none}}); !s)

@@ -13,6 +13,10 @@ namespace glint::cli {
 
 const std::vector<OptionSpec>& scene_flag_specs();
 
+// Checks the flags' values without a scene: a bad value is a usage error (exit 64), kept apart
+// from a bad scene file (exit 65), so commands call this before loading.
+Status check_scene_flags(const Args& args);
+
 // Loads SCENE (a .json scene or a .gltf/.glb/.obj model), prints a model's warnings to stderr
 // unless `quiet`, and applies the flags.
 Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet);

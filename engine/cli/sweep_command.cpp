@@ -59,7 +59,7 @@ void progress_bar(size_t done, size_t total) {
 
 int run_sweep(const std::vector<std::string>& argv) {
     auto parsed = parse_args(argv, kSpecs, "glint sweep");
-    if (!parsed) return report(parsed.error());
+    if (!parsed) return report_usage(parsed.error());
     const Args& args = *parsed;
     if (args.help) {
         std::fputs(format_help("glint sweep SCENE --out DIR [options]",
@@ -71,9 +71,9 @@ int run_sweep(const std::vector<std::string>& argv) {
                                kSpecs).c_str(), stdout);
         return 0;
     }
-    if (args.positional.size() != 1) return report(input_error("glint sweep: expected exactly one scene file"));
+    if (args.positional.size() != 1) return report_usage(input_error("glint sweep: expected exactly one scene file"));
     auto out = args.get("--out");
-    if (!out) return report(input_error("glint sweep: --out DIR is required"));
+    if (!out) return report_usage(input_error("glint sweep: --out DIR is required"));
     SweepOptions options;
     if (auto v = args.get("--shadings")) {
         options.shadings.clear();
@@ -83,24 +83,25 @@ int run_sweep(const std::vector<std::string>& argv) {
             if (item == "flat") options.shadings.push_back(Shading::flat);
             else if (item == "gouraud") options.shadings.push_back(Shading::gouraud);
             else if (item == "phong") options.shadings.push_back(Shading::phong);
-            else return report(input_error("--shadings: expected flat, gouraud or phong, got '" + item + "'"));
+            else return report_usage(input_error("--shadings: expected flat, gouraud or phong, got '" + item + "'"));
         }
     }
     if (auto v = args.get("--levels")) {
         auto l = int_list("--levels", *v, 1, 512);
-        if (!l) return report(l.error());
+        if (!l) return report_usage(l.error());
         options.levels = *l;
     }
     if (auto v = args.get("--samples")) {
         auto l = int_list("--samples", *v, 1, 4096);
-        if (!l) return report(l.error());
+        if (!l) return report_usage(l.error());
         options.samples = *l;
     }
     if (auto v = args.get("--frames")) {
         auto n = parse_int(*v, "--frames", 1, 1000);
-        if (!n) return report(n.error());
+        if (!n) return report_usage(n.error());
         options.frames = int(*n);
     }
+    if (Status s = check_scene_flags(args); !s) return report_usage(s.error());
     auto scene = load_scene_with_flags(args.positional[0], args, args.has("--quiet"));
     if (!scene) return report(scene.error());
     RendererOptions ro;
@@ -131,11 +132,11 @@ int run_sweep(const std::vector<std::string>& argv) {
     std::filesystem::path dir(*out);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) return report(runtime_error("cannot create " + dir.string() + ": " + ec.message()));
+    if (ec) return report_output(runtime_error("cannot create " + dir.string() + ": " + ec.message()));
     std::string csv_text = csv.str(), svg = chart_svg(chart);
-    if (Status s = write_file_atomic(dir / "sweep.csv", csv_text.data(), csv_text.size()); !s) return report(s.error());
-    if (Status s = write_file_atomic(dir / "sweep.svg", svg.data(), svg.size()); !s) return report(s.error());
-    if (Status s = write_png(dir / "sweep.png", chart_png(chart)); !s) return report(s.error());
+    if (Status s = write_file_atomic(dir / "sweep.csv", csv_text.data(), csv_text.size()); !s) return report_output(s.error());
+    if (Status s = write_file_atomic(dir / "sweep.svg", svg.data(), svg.size()); !s) return report_output(s.error());
+    if (Status s = write_png(dir / "sweep.png", chart_png(chart)); !s) return report_output(s.error());
     if (!quiet) {
         std::printf("%s: %zu configurations, truth %.0f ms -> %s/sweep.{csv,svg,png}\nPareto front:\n",
                     args.positional[0].c_str(), result->points.size(), result->truth_ms, dir.string().c_str());

@@ -26,7 +26,7 @@ const std::vector<OptionSpec> kSpecs = concat(kOwnSpecs, scene_flag_specs());
 
 int run_truth(const std::vector<std::string>& argv) {
     auto parsed = parse_args(argv, kSpecs, "glint truth");
-    if (!parsed) return report(parsed.error());
+    if (!parsed) return report_usage(parsed.error());
     const Args& args = *parsed;
     if (args.help) {
         std::fputs(format_help("glint truth SCENE -o OUT.png [--float OUT.pfm] [options]",
@@ -38,30 +38,31 @@ int run_truth(const std::vector<std::string>& argv) {
         return 0;
     }
     if (args.positional.size() != 1)
-        return report(input_error("glint truth: expected exactly one scene file (see glint truth --help)"));
+        return report_usage(input_error("glint truth: expected exactly one scene file (see glint truth --help)"));
     auto png = args.get("--output");
     auto pfm = args.get("--float");
-    if (!png && !pfm) return report(input_error("glint truth: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
+    if (!png && !pfm) return report_usage(input_error("glint truth: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
+    if (Status s = check_scene_flags(args); !s) return report_usage(s.error());
     auto scene = load_scene_with_flags(args.positional[0], args, args.has("--quiet"));
     if (!scene) return report(scene.error());
     TruthOptions options;
     if (auto v = args.get("--tolerance")) {
         auto e = parse_double(*v, "--tolerance", 1e-12, 1.0);
-        if (!e) return report(e.error());
+        if (!e) return report_usage(e.error());
         options.tolerance = *e;
     }
     if (auto v = args.get("--threads")) {
         auto n = parse_int(*v, "--threads", 1, 1024);
-        if (!n) return report(n.error());
+        if (!n) return report_usage(n.error());
         options.threads = int(*n);
     }
     GroundTruth truth = render_ground_truth(*scene, options);
     if (png) {
         if (Status s = write_png(*png, to_image8(truth.image, scene->render.srgb)); !s)
-            return report(s.error());
+            return report_output(s.error());
     }
     if (pfm) {
-        if (Status s = write_pfm(*pfm, truth.image); !s) return report(s.error());
+        if (Status s = write_pfm(*pfm, truth.image); !s) return report_output(s.error());
     }
     if (!args.has("--quiet"))
         std::printf("%s: truth %dx%d in %.0f ms, %zu area-light integrals (highest order %d, %zu not converged to %g)\n",

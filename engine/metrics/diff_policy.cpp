@@ -14,6 +14,8 @@ const char* diff_code_name(DiffCode code) {
     case DiffCode::mismatch: return "MISMATCH";
     case DiffCode::unreadable: return "UNREADABLE";
     case DiffCode::usage: return "USAGE";
+    case DiffCode::bad_input: return "BAD-INPUT";
+    case DiffCode::runtime: return "ERROR";
     case DiffCode::output: return "OUTPUT-ERROR";
     }
     return "?";

@@ -25,15 +25,22 @@
 
 namespace glint {
 
-// The process exit codes of `glint diff` (and, later, `glint render --reference`).
+// The process exit codes of every glint command (docs/diff.md, "Exit codes"): one table, so that
+// a CI script reads the same number the same way whichever command it ran. 0-4 are the outcome of
+// a comparison (idiff's codes); everything that is not an image outcome sits far above them, at
+// the BSD sysexits.h values, so that a typo, a bad scene or a missing device never reads as
+// "the images differ" (2) or "warning" (1). Commands that compare nothing use 0 and 64 and up.
 enum class DiffCode : int {
-    pass = 0,
+    pass = 0,       // also: a command without a comparison finished
     warn = 1,
     fail = 2,
     mismatch = 3,   // sizes or channel layouts differ
-    unreadable = 4, // an input (image or mask) cannot be read or decoded, or does not exist
-    usage = 5,      // bad flags or flag values: distinct from 2 so a typo never reads as "images differ"
-    output = 6,     // an output file (--out, --html, --junit, ...) could not be written
+    unreadable = 4, // an image (golden, actual, mask) cannot be read or decoded, or does not exist
+    usage = 64,     // EX_USAGE: unknown flag, bad flag value, wrong number of arguments
+    bad_input = 65, // EX_DATAERR: a scene, model, gallery or suite file is invalid (the message names
+                    // the file and the JSON path)
+    runtime = 70,   // EX_SOFTWARE: the environment failed (no device, a render failed, validation)
+    output = 73,    // EX_CANTCREAT: an output file (image, report) could not be written
 };
 
 const char* diff_code_name(DiffCode code); // "PASS", "WARN", "FAIL", "MISMATCH", ...

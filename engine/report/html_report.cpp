@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -45,16 +46,20 @@ std::string num(double v, int precision = 6) {
 // Worst first; the order of a CI log: what needs looking at on top.
 int severity(DiffCode c) {
     switch (c) {
+    case DiffCode::runtime: return 6;
     case DiffCode::unreadable: return 5;
     case DiffCode::mismatch: return 4;
     case DiffCode::fail: return 3;
     case DiffCode::output: return 3;
     case DiffCode::usage: return 3;
+    case DiffCode::bad_input: return 3;
     case DiffCode::warn: return 2;
     case DiffCode::pass: return 1;
     }
     return 0;
 }
+
+std::string status_of(const ReportEntry& e) { return e.status.empty() ? diff_code_name(e.code) : e.status; }
 
 std::string css_class(DiffCode c) {
     std::string n = diff_code_name(c);
@@ -116,6 +121,9 @@ img.legend { image-rendering: auto; }
 .slider-view { position: relative; display: inline-block; line-height: 0; }
 .slider-view img.over { position: absolute; left: 0; top: 0; }
 input.slider { display: block; }
+#filters { margin: 8px 0; } #filters label { margin-right: 12px; }
+img.thumb { width: 48px; height: auto; vertical-align: middle; }
+.facts-extra { color: #555; margin: 2px 0; }
 table.summary td { padding: 0 8px; }
 )";
 
@@ -133,6 +141,29 @@ document.querySelectorAll('section.comparison').forEach(function (section) {
   const slider = section.querySelector('input.slider');
   if (slider) slider.addEventListener('input', function () { glintSetSlider(section, slider.value); });
 });
+document.querySelectorAll('img.thumb').forEach(function (thumb) {
+  const section = document.getElementById(thumb.dataset.for);
+  const source = section && (section.querySelector('img.actual') || section.querySelector('img.expected'));
+  if (source) thumb.src = source.src; else thumb.remove();
+});
+function glintApplyFilters() {
+  const shown = new Set();
+  document.querySelectorAll('input.filter').forEach(function (box) { if (box.checked) shown.add(box.value); });
+  const search = document.getElementById('search');
+  const text = search ? search.value.toLowerCase() : '';
+  document.querySelectorAll('section.comparison, tr.row').forEach(function (el) {
+    const visible = shown.has(el.dataset.status) && el.dataset.name.toLowerCase().indexOf(text) >= 0;
+    el.style.display = visible ? '' : 'none';
+  });
+}
+document.querySelectorAll('input.filter').forEach(function (box) { box.addEventListener('change', glintApplyFilters); });
+const glintSearch = document.getElementById('search');
+if (glintSearch) glintSearch.addEventListener('input', glintApplyFilters);
+function glintVisibleSections() {
+  let n = 0;
+  document.querySelectorAll('section.comparison').forEach(function (s) { if (s.style.display !== 'none' && s.getClientRects().length) ++n; });
+  return n;
+}
 function glintVisibleAt(section, fraction) {
   const view = section.querySelector('.slider-view');
   view.scrollIntoView();
@@ -157,6 +188,23 @@ function glintSelfTest() {
     }
     lines.push(line);
   });
+  const boxes = Array.from(document.querySelectorAll('input.filter'));
+  boxes.forEach(function (only) {
+    boxes.forEach(function (box) { box.checked = box === only; box.dispatchEvent(new Event('change')); });
+    lines.push('filter ' + only.value + ' visible=' + glintVisibleSections());
+  });
+  boxes.forEach(function (box) { box.checked = true; box.dispatchEvent(new Event('change')); });
+  const first = document.querySelector('section.comparison');
+  const search = document.getElementById('search');
+  if (first && search) {
+    search.value = first.dataset.name; search.dispatchEvent(new Event('input'));
+    lines.push('search ' + first.dataset.name + ' visible=' + glintVisibleSections());
+    search.value = ''; search.dispatchEvent(new Event('input'));
+  }
+  const thumbs = Array.from(document.querySelectorAll('img.thumb'));
+  lines.push('thumbs shown=' + thumbs.filter(function (t) { return t.complete && t.naturalWidth > 0; }).length + ' of ' + thumbs.length);
+  const images = Array.from(document.querySelectorAll('img'));
+  lines.push('images decoded=' + images.filter(function (t) { return t.complete && t.naturalWidth > 0; }).length + ' of ' + images.length);
   window.scrollTo(0, 0);
   document.getElementById('selftest').textContent = lines.join('\n') + '\nselftest done\n';
 }
@@ -213,28 +261,44 @@ std::string html_report(std::vector<ReportEntry> entries, const std::string& tit
         if (severity(a.code) != severity(b.code)) return severity(a.code) > severity(b.code);
         return a.name < b.name;
     });
-    size_t counts[7] = {};
-    for (const ReportEntry& e : entries) ++counts[size_t(e.code)];
+    std::map<DiffCode, size_t> counts;
+    std::vector<std::string> statuses; // in page order
+    for (const ReportEntry& e : entries) {
+        ++counts[e.code];
+        if (std::find(statuses.begin(), statuses.end(), status_of(e)) == statuses.end()) statuses.push_back(status_of(e));
+    }
 
     std::ostringstream s;
     s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << escape(title)
       << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n<h1>" << escape(title) << "</h1>\n";
-    s << "<p id=\"totals\">" << entries.size() << " comparison(s): " << counts[size_t(DiffCode::pass)] << " passed, "
-      << counts[size_t(DiffCode::warn)] << " warned, "
-      << entries.size() - counts[size_t(DiffCode::pass)] - counts[size_t(DiffCode::warn)] << " failed</p>\n";
+    s << "<p id=\"totals\">" << entries.size() << " comparison(s): " << counts[DiffCode::pass] << " passed, "
+      << counts[DiffCode::warn] << " warned, " << entries.size() - counts[DiffCode::pass] - counts[DiffCode::warn]
+      << " failed</p>\n<div id=\"filters\">show: ";
+    for (const std::string& st : statuses) {
+        size_t n = 0;
+        for (const ReportEntry& e : entries) n += status_of(e) == st;
+        s << "<label><input type=\"checkbox\" class=\"filter\" value=\"" << escape(st) << "\" checked> " << escape(st)
+          << " (" << n << ")</label>";
+    }
+    s << "<label>name <input type=\"search\" id=\"search\" placeholder=\"filter by name\"></label></div>\n";
     s << "<table class=\"summary\">\n";
     for (size_t i = 0; i < entries.size(); ++i)
-        s << "<tr class=\"" << css_class(entries[i].code) << "\"><td><span class=\"badge\">" << diff_code_name(entries[i].code)
-          << "</span></td><td><a href=\"#cmp-" << i << "\">" << escape(entries[i].name) << "</a></td></tr>\n";
+        s << "<tr class=\"row " << css_class(entries[i].code) << "\" data-name=\"" << escape(entries[i].name)
+          << "\" data-status=\"" << escape(status_of(entries[i])) << "\"><td><img class=\"thumb\" alt=\"\" data-for=\"cmp-" << i
+          << "\"></td><td><span class=\"badge\">" << escape(status_of(entries[i])) << "</span></td><td><a href=\"#cmp-" << i
+          << "\">" << escape(entries[i].name) << "</a></td><td>" << (entries[i].timing.empty() ? "" : "<span class=\"t\">" +
+          escape(entries[i].timing) + "</span>") << "</td></tr>\n";
     s << "</table>\n";
 
     for (size_t i = 0; i < entries.size(); ++i) {
         const ReportEntry& e = entries[i];
         s << "<section class=\"comparison " << css_class(e.code) << "\" id=\"cmp-" << i << "\" data-name=\""
-          << escape(e.name) << "\" data-verdict=\"" << diff_code_name(e.code) << "\">\n<h2><span class=\"badge\">"
-          << diff_code_name(e.code) << "</span> " << escape(e.name) << "</h2>\n<p class=\"paths\">expected "
+          << escape(e.name) << "\" data-verdict=\"" << diff_code_name(e.code) << "\" data-status=\"" << escape(status_of(e))
+          << "\">\n<h2><span class=\"badge\">" << escape(status_of(e)) << "</span> " << escape(e.name) << "</h2>\n<p class=\"paths\">expected "
           << escape(e.expected_path) << " &middot; actual " << escape(e.actual_path) << "</p>\n";
         if (!e.reason.empty()) s << "<p class=\"reason\">" << escape(e.reason) << "</p>\n";
+        for (const std::string& fact : e.facts) s << "<p class=\"facts-extra\">" << escape(fact) << "</p>\n";
+        if (!e.timing.empty()) s << "<p class=\"facts-extra\">time <span class=\"t\">" << escape(e.timing) << "</span></p>\n";
         if (e.metrics) metrics_table(s, *e.metrics);
         if (!e.expected_png.empty() && !e.actual_png.empty()) {
             // Small images are shown enlarged (whole multiples, pixelated) so a few pixels can be seen.

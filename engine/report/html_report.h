@@ -1,4 +1,4 @@
-// One self-contained HTML page per `glint diff` run: every comparison with its verdict, metrics,
+// One self-contained HTML page per `glint diff` or `glint check` run: every comparison with its verdict, metrics,
 // the expected, actual and diff images, and a slider view (actual over expected, clipped at the
 // slider). Images are embedded as base64 PNG data: URIs; the page loads nothing else, so it can be
 // archived as one CI artefact and opened offline.
@@ -12,7 +12,16 @@
 // - opening the page with the fragment #selftest runs a page-side check that moves every slider
 //   and writes one line per section into <pre id="selftest">: name, verdict, and which image is
 //   visible at 30% of the width with the slider at 50 and at 10 ("over" then "under" when the
-//   slider works).
+//   slider works); then "filter STATUS visible=N" after showing only that status (for each status
+//   present, in page order), "search NAME visible=N" after typing the first section's name in the
+//   search box, "thumbs shown=N of M" and "images decoded=N of M" (images with a decoded size);
+// - a filter bar: one checkbox.filter per status present (value = the status) and
+//   input#search (a substring of the name); unchecked or unmatched sections and summary rows are
+//   hidden (display none);
+// - the summary table has one row per entry with a thumbnail (img.thumb, its source copied from
+//   the section's actual image, or expected, by the page script so the bytes are not repeated);
+// - timings are inside <span class="t">, and only there, so two reports can be compared with
+//   them stripped.
 #pragma once
 
 #include "metrics/diff_policy.h"
@@ -39,6 +48,9 @@ struct ReportEntry {
     std::vector<uint8_t> expected_png, actual_png, diff_png;
     float scale_max = 0.0f;
     int width = 0, height = 0;
+    std::string status;             // the label when it says more than the verdict ("MISSING-GOLDEN"); "": the verdict
+    std::vector<std::string> facts; // extra lines shown as text (the thresholds used, the scene, ...)
+    std::string timing;             // shown inside <span class="t"> (see the page contract)
 };
 
 // The whole page. `title` names the run (e.g. the two inputs).

@@ -1,23 +1,61 @@
-// Golden images of every lecture scene in every shading mode (128 px wide). See golden.h for how
-// goldens are made and promoted.
+// The project's own goldens: every lecture scene in every shading mode (128 px wide, tests/golden),
+// checked as ONE `glint check tests/lecture_suite.json` run (one process, one device) instead of
+// one ctest process per image. The suite's report stays in the build folder as a CI artefact:
+// <build>/golden-suite/report.html, report.json, junit.xml, actual/.
+//
+// Blessing after a person has looked: glint check tests/lecture_suite.json --update (never under
+// CI). The manifest carries the tolerance and its reason.
+//
+// EXPECT_IMAGE_MATCHES (golden.h) stays for unit tests; the last test here holds it to the same
+// verdicts as the suite, since both go through glint/compare.h.
 #include "golden.h"
 #include "io/scene_json.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 
 namespace glint {
 namespace {
 
-// Tolerance, and why: lavapipe is deterministic on one machine (Render.SameSceneTwiceGives-
-// IdenticalBytes), but another CPU's vector width or LLVM version can change float rounding in
-// the shaders by ~1e-6, which flips a channel by one 8-bit step where the value sits on a .5
-// boundary. So one step (1/255) is allowed anywhere; more than one step on 0.1% of the pixels, or
-// four steps on any pixel, is a real change (a wrong normal, light or interpolation moves whole
-// regions by far more).
-DiffPolicy golden_policy() {
+namespace fs = std::filesystem;
+
+TEST(GoldenSuite, LectureScenesInEveryModeMatchTheirGoldensInOneCheckRun) {
+    const fs::path out = fs::path(GLINT_BINARY_DIR) / "golden-suite";
+    fs::remove_all(out);
+    test::CliRun r = test::run_cli("check " + test::source_path("tests/lecture_suite.json") + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << r.out << "\nreport: " << (out / "report.html");
+    std::ifstream in(out / "report.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    const nlohmann::json j = nlohmann::json::parse(text.str());
+    // The cases the suite must hold, from the scene folder itself: every scene x 3 modes.
+    std::set<std::string> expected;
+    for (const auto& e : fs::directory_iterator(test::source_path("scenes/lecture")))
+        if (e.path().extension() == ".json")
+            for (const char* mode : {"flat", "gouraud", "phong"}) expected.insert(e.path().stem().string() + "." + mode);
+    std::set<std::string> got;
+    for (const auto& c : j["cases"]) {
+        got.insert(c["name"].get<std::string>());
+        EXPECT_EQ(c["status"], "pass") << c["name"] << ": " << c["reason"];
+        EXPECT_EQ(c["width"], 128) << c["name"];
+        EXPECT_TRUE(fs::exists(c["golden"].get<std::string>())) << c["golden"];
+    }
+    EXPECT_EQ(got, expected);
+    EXPECT_EQ(j["counts"]["pass"], expected.size());
+    EXPECT_TRUE(j["orphan_goldens"].empty()) << "goldens no case uses: " << j["orphan_goldens"];
+    EXPECT_TRUE(fs::exists(out / "junit.xml"));
+    EXPECT_TRUE(fs::exists(out / "report.html"));
+}
+
+// The suite's tolerance (tests/lecture_suite.json), restated for the helper.
+DiffPolicy lecture_policy() {
     DiffPolicy p;
     p.fail.threshold = 1.0 / 255.0;
     p.fail.percent = 0.1;
@@ -25,47 +63,26 @@ DiffPolicy golden_policy() {
     return p;
 }
 
-struct Case {
-    std::string scene;
-    Shading shading;
-};
-
-std::vector<Case> cases() {
-    std::vector<Case> out;
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(test::source_path("scenes/lecture")))
-        if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
-    std::sort(names.begin(), names.end());
-    for (const std::string& n : names)
-        for (Shading s : {Shading::flat, Shading::gouraud, Shading::phong}) out.push_back({n, s});
-    return out;
-}
-
-const char* name_of(Shading s) { return s == Shading::flat ? "flat" : s == Shading::gouraud ? "gouraud" : "phong"; }
-
-void PrintTo(const Case& c, std::ostream* os) { *os << c.scene << "." << name_of(c.shading); }
-
-class Golden : public ::testing::TestWithParam<Case> {};
-
-TEST_P(Golden, LectureSceneMatchesGolden) {
-    const Case& c = GetParam();
-    auto loaded = load_scene(test::source_path("scenes/lecture/" + c.scene + ".json"));
+TEST(GoldenHelper, ExpectImageMatchesAgreesWithTheSuiteOnALectureGolden) {
+    auto loaded = load_scene(test::source_path("scenes/lecture/specular_highlight.json"));
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     Scene s = *loaded;
-    double aspect = double(s.render.width) / s.render.height;
+    const double aspect = double(s.render.width) / s.render.height;
     s.render.width = 128;
     s.render.height = std::max(1, int(std::lround(128 / aspect)));
-    s.render.shading = c.shading;
+    s.render.shading = Shading::phong;
     auto r = test::make_renderer();
     ASSERT_TRUE(r);
     auto img = r->render(s);
     ASSERT_TRUE(img.ok()) << img.error().message;
-    EXPECT_IMAGE_MATCHES(*img, "golden." + c.scene + "." + name_of(c.shading), golden_policy());
+    EXPECT_IMAGE_MATCHES(*img, "golden.specular_highlight.phong", lecture_policy());
+    // Five steps on one pixel is over the hard limit: the helper must say so.
+    Image8 off = *img;
+    off.at(10, 10)[0] = uint8_t(off.at(10, 10)[0] < 128 ? off.at(10, 10)[0] + 5 : off.at(10, 10)[0] - 5);
+    const ::testing::AssertionResult bad = test::image_matches(off, "golden.specular_highlight.phong", lecture_policy());
+    EXPECT_FALSE(bad);
+    EXPECT_NE(std::string(bad.message()).find("--hard-fail"), std::string::npos) << bad.message();
 }
-
-INSTANTIATE_TEST_SUITE_P(Lecture, Golden, ::testing::ValuesIn(cases()), [](const auto& param_info) {
-    return param_info.param.scene + "_" + name_of(param_info.param.shading);
-});
 
 } // namespace
 } // namespace glint

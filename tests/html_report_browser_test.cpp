@@ -37,12 +37,7 @@ ImageF gradient(int w, int h) {
     return image;
 }
 
-// The chromium command line for a headless, offline, throw-away profile run.
-std::string chromium(const fs::path& profile, const std::string& extra) {
-    return "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-           "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
-           profile.string() + " " + extra;
-}
+std::string chromium(const fs::path& profile, const std::string& extra) { return test::chromium_command(profile, extra); }
 
 TEST(HtmlReportBrowser, ListsComparisonsFailuresFirstSliderWorksScreenshotNotBlank) {
     ASSERT_EQ(run("command -v chromium >/dev/null 2>&1").code, 0)

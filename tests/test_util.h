@@ -70,6 +70,14 @@ inline CliRun run_cli(const std::string& args, bool with_stderr = true) {
     return run_command(std::string(GLINT_CLI_PATH) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 
+// The chromium command line for a headless, offline, throw-away profile run (the HTML report
+// tests; chromium is a test dependency that scripts/test.sh installs).
+inline std::string chromium_command(const std::filesystem::path& profile, const std::string& extra) {
+    return "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+           "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
+           profile.string() + " " + extra;
+}
+
 // An empty folder under <build>/test-output named after `prefix` and the running test.
 inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
     std::filesystem::path dir = std::filesystem::path(GLINT_BINARY_DIR) / "test-output" /

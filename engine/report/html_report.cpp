@@ -324,6 +324,14 @@ std::string html_report(std::vector<ReportEntry> entries, const std::string& tit
               << "<input type=\"range\" class=\"slider\" min=\"0\" max=\"100\" value=\"50\" style=\"width:" << e.width * zoom
               << "px; max-width:100%\" aria-label=\"share of actual shown\">"
               << "</figure>\n</div>\n";
+        } else if (!e.actual_png.empty() || !e.expected_png.empty()) {
+            // One side only (no golden yet, or sizes that differ): show what there is, as is.
+            s << "<div class=\"images\">\n";
+            for (auto [png, what] : {std::pair{&e.expected_png, "expected"}, std::pair{&e.actual_png, "actual"}})
+                if (!png->empty())
+                    s << "<figure><figcaption>" << what << "</figcaption><img class=\"" << what << "\" alt=\"" << what
+                      << "\" src=\"" << data_uri(*png) << "\"></figure>\n";
+            s << "</div>\n";
         }
         s << "</section>\n";
     }

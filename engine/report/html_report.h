@@ -6,7 +6,8 @@
 // Page contract (tests/html_report_browser_test.cpp relies on it):
 // - one <section class="comparison"> per entry, failures first (unreadable, mismatch, fail, warn,
 //   pass; then by name), with data-name and data-verdict attributes;
-// - in each section with images, <input type="range" class="slider"> (0-100, initial 50) sets the
+// - a section with only one image (no golden yet; sizes that differ) shows it alone, no slider;
+// - in each section with both images, <input type="range" class="slider"> (0-100, initial 50) sets the
 //   share of the width, from the left, where the actual image is shown over the expected one
 //   (CSS clip-path on img.over);
 // - opening the page with the fragment #selftest runs a page-side check that moves every slider

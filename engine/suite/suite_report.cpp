@@ -134,6 +134,13 @@ Result<std::string> suite_html(const SuiteReport& r) {
     for (const CaseResult& c : r.cases) {
         Result<ReportEntry> e = report_entry(c.comparison);
         if (!e) return e.error();
+        if (e->actual_png.empty() && c.actual) {
+            // No comparison images (no golden, or another size): the render alone, so that a
+            // person can look at it before blessing.
+            Result<std::vector<uint8_t>> png = png_bytes(*c.actual);
+            if (!png) return png.error();
+            e->actual_png = std::move(*png);
+        }
         e->status = upper(case_status_name(c.status));
         e->facts = {"scene " + c.scene + ", " + c.shading + ", " + std::to_string(c.width) + "x" + std::to_string(c.height),
                     policy_text(c.policy)};

@@ -19,6 +19,23 @@ if ! command -v chromium >/dev/null 2>&1; then
   apt-get install -y -q chromium  # with its recommended fonts, as the test was checked
 fi
 
+# Test-only dependencies of tests/ci_recipes_check.py (the docs/ci/ recipes): a YAML parser and
+# shellcheck.
+ci_missing=()
+for p in python3-yaml shellcheck; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || ci_missing+=("$p")
+done
+if [ ${#ci_missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "test: ${ci_missing[*]} missing; run as root (or apt-get install ${ci_missing[*]})" >&2
+    exit 1
+  fi
+  echo "test: installing ${ci_missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${ci_missing[@]}"
+fi
+
 scripts/setup.sh build-ci -DGLINT_WERROR=ON
 ctest --test-dir build-ci --output-on-failure -j "$jobs"
 

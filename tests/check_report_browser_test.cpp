@@ -1,8 +1,8 @@
 // The `glint check` HTML report of a 102-case suite (pass, warn, fail, mismatch and missing
 // goldens mixed) in headless chromium, as tests/html_report_browser_test.cpp does for glint diff:
 // the page loads, lists failures first, every status filter and the name search show exactly the
-// sections they should, every slider uncovers the other image, thumbnails and images decode, and
-// a screenshot is not blank. Without chromium this test FAILS rather than skips.
+// sections they should, every failing case's slider uncovers the other image, thumbnails and
+// images decode, and a screenshot is not blank. Without chromium this test FAILS rather than skips.
 #include "io/image_io.h"
 #include "test_util.h"
 
@@ -101,10 +101,15 @@ TEST(CheckReportBrowser, HundredCaseReportFiltersSlidersAndImagesWork) {
     ASSERT_NE(st, std::string::npos);
     const std::string selftest = dom.out.substr(st, dom.out.find("</pre>", st) - st);
     EXPECT_NE(selftest.find("selftest done"), std::string::npos) << selftest.substr(0, 3000);
-    // Every section with both images has a working slider; the others show the render alone.
-    size_t sliders = 0;
+    // Every case that warned or failed has a working slider over its golden; the others show
+    // their render alone.
+    size_t sliders = 0, alone = 0;
     for (size_t p = 0; (p = selftest.find("slider50=over slider10=under", p)) != std::string::npos; ++p) ++sliders;
-    EXPECT_EQ(sliders, 99u) << "all but the mismatch and the two missing goldens";
+    for (size_t p = 0; (p = selftest.find(" no-images\n", p)) != std::string::npos; ++p) ++alone;
+    EXPECT_EQ(sliders, 10u) << "4 warn + 6 fail";
+    EXPECT_EQ(alone, 92u) << "89 pass + 1 mismatch + 2 missing goldens";
+    for (const char* name : {"s01.flat FAIL", "s02.flat WARN"})
+        EXPECT_NE(selftest.find(std::string("section ") + name + " slider50=over slider10=under"), std::string::npos) << name;
     for (const auto& [status, n] : want)
         EXPECT_NE(selftest.find("filter " + status + " visible=" + std::to_string(n) + "\n"), std::string::npos)
             << "filter " << status << ":\n" << selftest.substr(selftest.find("filter "), 400);
@@ -116,7 +121,9 @@ TEST(CheckReportBrowser, HundredCaseReportFiltersSlidersAndImagesWork) {
     const std::string decoded = selftest.substr(dec + 15, selftest.find('\n', dec) - dec - 15);
     const size_t of = decoded.find(" of ");
     EXPECT_EQ(decoded.substr(0, of), decoded.substr(of + 4)) << "images that did not decode: " << decoded;
-    EXPECT_GT(std::stoul(decoded.substr(0, of)), 400u) << decoded;
+    // 102 thumbnails, 92 renders shown alone, and per slider case expected, actual, heat map,
+    // its scale bar and the slider's two images.
+    EXPECT_EQ(std::stoul(decoded.substr(0, of)), 102u + 92u + 10u * 6u) << decoded;
     // Thresholds and timings are on the page.
     EXPECT_NE(dom.out.find("thresholds: fail when d &gt; 0.4"), std::string::npos);
     EXPECT_NE(dom.out.find("<span class=\"t\">render "), std::string::npos);

@@ -56,7 +56,9 @@ DiffCode suite_exit_code(const std::vector<CaseResult>& cases);
 
 std::string suite_json(const SuiteReport& report);
 std::string suite_junit(const SuiteReport& report);
-// Needs each case's comparison with kept images (CompareOptions::keep_images) to show them.
+// Cases that did not pass show expected | actual | heat map and the slider (their comparison
+// kept its images); a passing case, or one without a golden or of another size, shows its render
+// alone (CaseResult::actual).
 Result<std::string> suite_html(const SuiteReport& report);
 
 // Reads a report.json written by suite_json, with the actual images it names from `folder`, and

@@ -46,13 +46,15 @@ Status write_text(const fs::path& path, const std::string& text) {
 }
 
 // The reports and actual images; every file atomic.
-Status write_outputs(const SuiteReport& report, const fs::path& out) {
+Status write_outputs(SuiteReport& report, const fs::path& out) {
+    if (Status s = encode_actuals(report); !s) return s;
     std::error_code ec;
     fs::create_directories(out / "actual", ec);
     if (ec) return runtime_error("cannot create " + (out / "actual").string() + ": " + ec.message());
     for (const CaseResult& c : report.cases)
         if (c.actual)
-            if (Status s = write_png(out / actual_file(c.name), *c.actual); !s) return s;
+            if (Status s = write_file_atomic(out / actual_file(c.name), c.actual_png.data(), c.actual_png.size()); !s)
+                return s;
     Result<std::string> html = suite_html(report);
     if (!html) return html.error();
     if (Status s = write_text(out / "report.json", suite_json(report)); !s) return s;
@@ -171,15 +173,11 @@ int run_check(const std::vector<std::string>& argv) {
     Result<Suite> suite = load_suite(args.positional[0]);
     if (!suite) return report(suite.error());
     // Every scene first: a bad case fails the run before anything renders, and nothing is written.
-    std::vector<Scene> scenes;
+    Result<std::vector<Scene>> loaded = load_case_scenes(*suite);
+    if (!loaded) return report(loaded.error());
+    const std::vector<Scene>& scenes = *loaded;
     std::vector<double> costs;
-    for (const SuiteCase& c : suite->cases) {
-        Result<Scene> s = load_case_scene(c);
-        if (!s) return report(input_error(suite->manifest.string() + ": " + c.json_path + " (case " + c.name + "): " +
-                                          s.error().message));
-        costs.push_back(estimate_cost(*s));
-        scenes.push_back(std::move(*s));
-    }
+    for (const Scene& s : scenes) costs.push_back(estimate_cost(s));
     std::vector<size_t> selected;
     const std::vector<size_t> owner = assign_shards(costs, shard ? shard->count : 1);
     for (size_t i = 0; i < suite->cases.size(); ++i)

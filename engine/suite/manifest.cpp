@@ -244,13 +244,27 @@ void apply_overrides(const RenderOverrides& o, Scene& scene) {
     if (o.srgb) r.srgb = *o.srgb;
 }
 
-Result<Scene> load_case_scene(const SuiteCase& c) {
-    LoadOptions load;
-    if (c.overrides.compat) load.compat = *c.overrides.compat;
-    Result<Scene> scene = load_scene_file(c.scene, load);
-    if (!scene) return scene;
-    apply_overrides(c.overrides, *scene);
-    return scene;
+Result<std::vector<Scene>> load_case_scenes(const Suite& suite) {
+    std::map<std::pair<fs::path, int>, Scene> loaded;
+    std::vector<Scene> scenes;
+    scenes.reserve(suite.cases.size());
+    for (const SuiteCase& c : suite.cases) {
+        const Compat compat = c.overrides.compat.value_or(Compat::none);
+        auto key = std::pair{c.scene, int(compat)};
+        auto it = loaded.find(key);
+        if (it == loaded.end()) {
+            LoadOptions load;
+            load.compat = compat;
+            Result<Scene> scene = load_scene_file(c.scene, load);
+            if (!scene)
+                return input_error(suite.manifest.string() + ": " + c.json_path + " (case " + c.name + "): " +
+                                   scene.error().message);
+            it = loaded.emplace(key, std::move(*scene)).first;
+        }
+        scenes.push_back(it->second);
+        apply_overrides(c.overrides, scenes.back());
+    }
+    return scenes;
 }
 
 } // namespace glint

@@ -65,8 +65,10 @@ struct Suite {
 
 Result<Suite> load_suite(const std::filesystem::path& manifest);
 
-// The case's scene with its overrides applied (loaded through io/scene_file.h).
-Result<Scene> load_case_scene(const SuiteCase& c);
+// Every case's scene, each file loaded once per compat mode (a scene expanded over three shading
+// modes is parsed once; model meshes are shared between the copies). An error names the
+// manifest, the case's JSON path and name, then the scene loader's message.
+Result<std::vector<Scene>> load_case_scenes(const Suite& suite);
 // Applies overrides to a loaded scene (all but compat, which applies at load time).
 void apply_overrides(const RenderOverrides& overrides, Scene& scene);
 

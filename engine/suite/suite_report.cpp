@@ -84,6 +84,16 @@ DiffCode suite_exit_code(const std::vector<CaseResult>& cases) {
     return worst;
 }
 
+Status encode_actuals(SuiteReport& report) {
+    for (CaseResult& c : report.cases)
+        if (c.actual && c.actual_png.empty()) {
+            Result<std::vector<uint8_t>> png = png_bytes(*c.actual);
+            if (!png) return png.error();
+            c.actual_png = std::move(*png);
+        }
+    return Ok{};
+}
+
 std::string suite_json(const SuiteReport& r) {
     nlohmann::json j;
     j["suite"] = r.suite;
@@ -135,11 +145,15 @@ Result<std::string> suite_html(const SuiteReport& r) {
         Result<ReportEntry> e = report_entry(c.comparison);
         if (!e) return e.error();
         if (e->actual_png.empty() && c.actual) {
-            // No comparison images (no golden, or another size): the render alone, so that a
-            // person can look at it before blessing.
-            Result<std::vector<uint8_t>> png = png_bytes(*c.actual);
-            if (!png) return png.error();
-            e->actual_png = std::move(*png);
+            // No comparison images (a pass, no golden, another size): the render alone, so that
+            // a person can look at it, before blessing too.
+            if (!c.actual_png.empty()) {
+                e->actual_png = c.actual_png;
+            } else {
+                Result<std::vector<uint8_t>> png = png_bytes(*c.actual);
+                if (!png) return png.error();
+                e->actual_png = std::move(*png);
+            }
         }
         e->status = upper(case_status_name(c.status));
         e->facts = {"scene " + c.scene + ", " + c.shading + ", " + std::to_string(c.width) + "x" + std::to_string(c.height),

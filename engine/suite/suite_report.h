@@ -35,6 +35,7 @@ struct CaseResult {
     CaseStatus status = CaseStatus::pass;
     Comparison comparison; // its actual_path is the actual image relative to the report's folder
     std::optional<Image8> actual; // the render (absent: missing output)
+    std::vector<uint8_t> actual_png; // its PNG bytes once encoded (encode_actuals), else empty
     double render_seconds = 0, compare_seconds = 0;
 };
 
@@ -53,6 +54,10 @@ std::string actual_file(const std::string& case_name);
 
 // The highest case code (docs/diff.md's order).
 DiffCode suite_exit_code(const std::vector<CaseResult>& cases);
+
+// Encodes every case's render as PNG once (CaseResult::actual_png), for actual/<case>.png and
+// the HTML page alike.
+Status encode_actuals(SuiteReport& report);
 
 std::string suite_json(const SuiteReport& report);
 std::string suite_junit(const SuiteReport& report);

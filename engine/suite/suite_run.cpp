@@ -53,15 +53,13 @@ void judge_case(CaseResult& r, const std::string& render_error) {
         o.policy = r.policy;
         o.threads = 1;    // one thread per case keeps a shard's other cores for other shards
         o.ssim = false;   // no policy reads it, and it would cost more than the render
-        o.keep_images = true;
+        // A passing case is shown by its render alone (suite_report.h), so the images and the
+        // per-pixel error are kept only for a case that did not pass: it is compared again
+        // (the same numbers; a failure costs twice, a pass once).
         r.comparison = compare_with_golden(r.name, r.golden, *r.actual, o);
-        if (r.comparison.code == DiffCode::pass) {
-            // A passing case is shown by its render alone (suite_report.h): nothing to look at
-            // in a heat map of noise, and it keeps a big suite's report small and quick.
-            r.comparison.expected.reset();
-            r.comparison.actual.reset();
-            r.comparison.error.clear();
-            r.comparison.mask.clear();
+        if (r.comparison.code != DiffCode::pass && r.comparison.metrics) {
+            o.keep_images = true;
+            r.comparison = compare_with_golden(r.name, r.golden, *r.actual, o);
         }
         r.comparison.actual_path = actual_file(r.name);
         if (r.comparison.code == DiffCode::unreadable && !fs::exists(r.golden, ec))

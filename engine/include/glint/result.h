@@ -1,7 +1,8 @@
 // Result<T>: a value or a user-facing reason why there is none.
 //
 // Setup and input failures (bad scene file, no suitable device, unreadable image) are values, not
-// exceptions, at the public API: the CLI prints Error::message and exits 2 (ErrorKind::input) or 1.
+// exceptions, at the public API: the CLI prints Error::message and exits 65 (ErrorKind::input) or
+// 70 (docs/diff.md's exit-code table; flag errors are 64).
 // A failing Vulkan call that should never fail is a bug and goes through VK_CHECK instead.
 #pragma once
 
@@ -13,8 +14,8 @@
 namespace glint {
 
 enum class ErrorKind {
-    input,    // the user's input is wrong: bad file, field, flag (CLI exit code 2)
-    runtime,  // the environment failed: no device, I/O error (CLI exit code 1)
+    input,    // the user's input is wrong: bad file, field, flag (CLI exit code 65; 64 for a flag)
+    runtime,  // the environment failed: no device, I/O error (CLI exit code 70; 73 for an output)
 };
 
 struct Error {

@@ -9,7 +9,11 @@
 
 Every variant renders the same cases at the same sizes (read from a check run's report.json).
 Each repetition runs every variant once, in turn, so that machine load falls on all of them
-alike; the table gives medians.
+alike; the table gives medians of wall time and of CPU time (user + sys of the child
+processes). On a loaded machine wall time says little about scaling, so the shard row also gives
+the CPU time of the busier shard: with one core per shard (--lp-threads 1) and the cores free,
+that is the wall time two shards would take, and one process's CPU time over it is the
+throughput ratio two cores would give.
 
   python3 bench/suite_bench.py --build build --suite tests/lecture_suite.json --reps 3
   python3 bench/suite_bench.py --build build --width 768 --lp-threads 1 --skip-gl --reps 3
@@ -21,6 +25,7 @@ lavapipe's LP_NUM_THREADS for every variant (1: one core per process, so 2 shard
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -34,10 +39,16 @@ def run(cmd, **kw):
         sys.exit(f"failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr}")
 
 
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def timed(fn):
-    t = time.perf_counter()
-    fn()
-    return time.perf_counter() - t
+    """Wall seconds, CPU seconds of the children, and what fn returns (the busier shard's CPU)."""
+    t, c = time.perf_counter(), children_cpu()
+    extra = fn()
+    return time.perf_counter() - t, children_cpu() - c, extra
 
 
 def main():
@@ -84,32 +95,48 @@ def main():
 
     def shards2():
         procs = [subprocess.Popen([glint, "check", a.suite, "-q", "--shard", f"{k}/2", "--out", os.path.join(tmp, f"shard{k}")],
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env) for k in (1, 2)]
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env) for k in (1, 2)]
+        busiest = 0.0
         for p in procs:
-            if p.wait() != 0:
-                sys.exit("a shard failed: " + p.stderr.read().decode())
+            _, status, usage = os.wait4(p.pid, 0)
+            p.returncode = os.waitstatus_to_exitcode(status)
+            if p.returncode != 0:
+                sys.exit(f"a shard failed ({p.returncode})")
+            busiest = max(busiest, usage.ru_utime + usage.ru_stime)
+        return busiest
 
     variants = [("check", check), ("render", render), ("shards2", shards2)]
     if not a.skip_gl:
         variants.append(("gl", gl))
     times = {name: [] for name, _ in variants}
+    cpus = {name: [] for name, _ in variants}
+    busiest = []
     for rep in range(a.reps):
         for name, fn in variants:
-            times[name].append(timed(fn))
-            print(f"rep {rep + 1} {name}: {times[name][-1]:.2f} s", file=sys.stderr)
+            wall, cpu, extra = timed(fn)
+            times[name].append(wall)
+            cpus[name].append(cpu)
+            if name == "shards2":
+                busiest.append(extra)
+            print(f"rep {rep + 1} {name}: {wall:.2f} s wall, {cpu:.2f} s CPU", file=sys.stderr)
     med = {k: statistics.median(v) for k, v in times.items()}
+    cpu = {k: statistics.median(v) for k, v in cpus.items()}
     n = len(cases)
-    print(f"| variant | {n} cases, median of {a.reps} | cases/s | vs one `glint check` |")
+    print(f"| variant | {n} cases: wall, median of {a.reps} | CPU (user+sys) | wall vs one `glint check` |")
     print("|---|---:|---:|---:|")
     labels = {"check": "one `glint check` process", "render": f"{n} `glint render` processes",
               "gl": f"{n} GL fixed-function peer processes", "shards2": "2 shards at once (`--shard 1/2`, `2/2`)"}
     for name, _ in variants:
-        print(f"| {labels[name]} | {med[name]:.2f} s | {n / med[name]:.1f} | {med[name] / med['check']:.2f}x |")
+        print(f"| {labels[name]} | {med[name]:.2f} s | {cpu[name]:.2f} s | {med[name] / med['check']:.2f}x |")
     print()
-    print(f"render / check = {med['render'] / med['check']:.2f}x; "
-          + (f"gl / check = {med['gl'] / med['check']:.2f}x; " if "gl" in med else "")
-          + f"throughput of 2 shards / 1 = {med['check'] / med['shards2']:.2f}x")
-    print("raw: " + json.dumps({k: [round(x, 3) for x in v] for k, v in times.items()}))
+    b = statistics.median(busiest)
+    print(f"render / check = {med['render'] / med['check']:.2f}x wall, {cpu['render'] / cpu['check']:.2f}x CPU; "
+          + (f"gl / check = {med['gl'] / med['check']:.2f}x wall, {cpu['gl'] / cpu['check']:.2f}x CPU; " if "gl" in med else "")
+          + f"2 shards / 1: {med['check'] / med['shards2']:.2f}x measured wall throughput; busier shard {b:.2f} s CPU, "
+          + f"so {cpu['check'] / b:.2f}x on two free cores")
+    print("raw: " + json.dumps({"wall": {k: [round(x, 3) for x in v] for k, v in times.items()},
+                                "cpu": {k: [round(x, 3) for x in v] for k, v in cpus.items()},
+                                "busier_shard_cpu": [round(x, 3) for x in busiest]}))
 
 
 if __name__ == "__main__":

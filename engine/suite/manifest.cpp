@@ -27,7 +27,7 @@ constexpr int max_image_size = 16384;
 const EnumTable<Shading> kShadings = {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}};
 
 // Policy keys are glint diff's flag names without the dashes; present keys override `base`.
-DiffPolicy read_policy(const Json& j, const std::string& path, DiffPolicy base, bool& warn_seen) {
+DiffPolicy read_policy(const Json& j, const std::string& path, DiffPolicy base) {
     ObjectReader r(j, path, "a policy");
     constexpr double big = 1e30;
     if (auto v = r.number("fail", Range{0, big})) base.fail.threshold = *v;
@@ -42,7 +42,6 @@ DiffPolicy read_policy(const Json& j, const std::string& path, DiffPolicy base, 
         base.warn_enabled = true;
         base.warn.threshold = base.fail.threshold; // the unset warn values default as in glint diff
     }
-    warn_seen = warn_seen || warn;
     if (auto v = r.number("warn", Range{0, big})) base.warn.threshold = *v;
     if (auto v = r.number("warn_percent", Range{0, 100})) base.warn.percent = *v;
     if (auto v = r.number("hard_warn", Range{0, big})) base.warn.hard = *v;
@@ -125,8 +124,7 @@ Suite parse_suite(const Json& root, const fs::path& manifest) {
     const fs::path base = manifest.parent_path();
     ObjectReader r(root, "", "a suite");
     suite.name = r.string("name").value_or(manifest.stem().string());
-    bool warn_seen = false;
-    if (const Json* p = r.get("policy")) suite.policy = read_policy(*p, "policy", suite.policy, warn_seen);
+    if (const Json* p = r.get("policy")) suite.policy = read_policy(*p, "policy", suite.policy);
     const Json& cases = r.require("cases", "a suite lists its cases");
     if (!cases.is_array() || cases.empty()) fail("cases", "expected a non-empty array, got " + describe(cases));
     std::map<std::string, std::string> names; // case name -> where it was made
@@ -156,7 +154,7 @@ Suite parse_suite(const Json& root, const fs::path& manifest) {
         }
         RenderOverrides overrides = read_overrides(c);
         DiffPolicy policy = suite.policy;
-        if (const Json* p = c.get("policy")) policy = read_policy(*p, c.path_of("policy"), policy, warn_seen);
+        if (const Json* p = c.get("policy")) policy = read_policy(*p, c.path_of("policy"), policy);
         c.finish();
         if (golden.empty() || fs::path(golden).is_absolute())
             fail(c.path_of("golden"), "must be a relative .png path, got " + describe(Json(golden)));

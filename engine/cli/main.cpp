@@ -2,6 +2,8 @@
 #include "cli/commands.h"
 #include "metrics/diff_policy.h"
 
+#include <glint/heap.h>
+
 #include <cstdio>
 #include <cstring>
 
@@ -24,6 +26,7 @@ const char* kUsage =
 } // namespace
 
 int main(int argc, char** argv) {
+    glint::keep_heap_resident(); // per-frame buffers stay mapped (see glint/heap.h)
     if (argc < 2) {
         std::fputs(kUsage, stderr);
         return int(glint::DiffCode::usage);

@@ -30,6 +30,16 @@ struct FrameStats {
     uint32_t triangles = 0;
     uint32_t lights = 0;     // punctual lights after area expansion
     bool pipeline_created = false; // this prepare built a new pipeline (else it came from the cache)
+    uint32_t light_rects = 1;      // draws the image is split into by light culling (1: none)
+    uint32_t pipelines_used = 1;   // pipeline variants a frame draws with
+    double lights_per_pixel = 0;   // light evaluations per pixel after culling (Phong), tile average
+};
+
+// Where Renderer::create's time went, in ms (see vk/context.h for what each step does).
+struct StartupStats {
+    double instance_ms = 0;  // vkCreateInstance
+    double enumerate_ms = 0; // vkEnumeratePhysicalDevices and device properties
+    double device_ms = 0;    // vkCreateDevice
 };
 
 class Renderer {
@@ -51,6 +61,7 @@ public:
     Result<ImageF> draw_float();
 
     const FrameStats& stats() const;
+    StartupStats startup() const;
     const DeviceInfo& device() const;
     // Validation messages (warnings and errors) seen so far; tests require 0.
     uint32_t validation_messages() const;

@@ -1,5 +1,7 @@
-// The CLI's contract: exit codes (0 done, 2 bad usage or input, 1 other), messages that name the
-// file, the field and what was expected, and never a partial output file.
+// The CLI's contract: exit codes (docs/diff.md#exit-codes: render, truth, sweep, gallery and info
+// exit 0 done, 2 bad usage or bad input, 1 other failures; render --reference exits with the
+// comparison's 0-4 and 64 usage, 65 bad input, 70 runtime, 73 output), messages that name the file,
+// the field and what was expected, and never a partial output file.
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +31,7 @@ protected:
         std::ofstream(p) << text;
         return p;
     }
-    // Renders `scene_text`, expecting exit 2, a message containing every needle, and no output.
+    // Renders `scene_text`, expecting exit 2 (bad input), a message containing every needle, and no output.
     void expect_rejected(const std::string& scene_text, std::initializer_list<std::string> needles) {
         fs::path scene = write("scene.json", scene_text);
         fs::path out = dir / "out.png";
@@ -204,7 +206,7 @@ TEST_F(Cli, UpdateReferenceIsRefusedWhenCiIsSet) {
     fs::path golden = dir / "golden.png";
     CliRun r = test::run_command("CI=true " + std::string(GLINT_CLI_PATH) + " render " + scene.string() +
                                  " --reference " + golden.string() + " --update-reference 2>&1");
-    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.code, 64) << r.out;
     EXPECT_NE(r.out.find("CI"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(golden));
 }

@@ -37,12 +37,7 @@ ImageF gradient(int w, int h) {
     return image;
 }
 
-// The chromium command line for a headless, offline, throw-away profile run.
-std::string chromium(const fs::path& profile, const std::string& extra) {
-    return "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-           "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
-           profile.string() + " " + extra;
-}
+std::string chromium(const fs::path& profile, const std::string& extra) { return test::chromium_command(profile, extra); }
 
 TEST(HtmlReportBrowser, ListsComparisonsFailuresFirstSliderWorksScreenshotNotBlank) {
     ASSERT_EQ(run("command -v chromium >/dev/null 2>&1").code, 0)
@@ -78,8 +73,8 @@ TEST(HtmlReportBrowser, ListsComparisonsFailuresFirstSliderWorksScreenshotNotBla
     ASSERT_EQ(dom.code, 0) << dom.out;
     // Sections in order: failures first (then by name), warnings, passes.
     std::vector<std::string> order;
-    for (size_t p = 0; (p = dom.out.find("data-name=\"", p)) != std::string::npos;) {
-        p += 11;
+    for (size_t p = 0; (p = dom.out.find("<section class=\"comparison", p)) != std::string::npos;) {
+        p = dom.out.find("data-name=\"", p) + 11;
         order.push_back(dom.out.substr(p, dom.out.find('"', p) - p));
     }
     EXPECT_EQ(order, (std::vector<std::string>{"fail.png", "gone.png", "warn.png", "pass.png"})) << dom.out.substr(0, 2000);

@@ -1,4 +1,4 @@
-// `glint render MODEL`: model files render directly, and every bad-input class exits with code 2,
+// `glint render MODEL`: model files render directly, and every bad-input class exits with code 65,
 // a message that names the file and what is wrong, and no output file. The bad files are one edit
 // of a good generated file each, written into the build tree.
 #include "model_test_files.h"
@@ -26,7 +26,7 @@ protected:
     void SetUp() override {
         dir = test::fresh_test_dir("model-cli-");
     }
-    // Renders the model file `name` with `bytes`, expecting exit 2, the file's name and every
+    // Renders the model file `name` with `bytes`, expecting exit 65 (bad input), the file's name and every
     // needle in the message, and no output.
     void expect_rejected(const std::string& name, const std::string& bytes, std::initializer_list<std::string> needles) {
         fs::path model = dir / name;

@@ -49,7 +49,8 @@ protected:
         return false;
     }
     // Every command that writes, with `target` as its (first) output. Exit code for a refused
-    // output: 2 for all, except glint diff, whose code for an output it cannot write is 6.
+    // output: 2 (bad input) for the commands that do not compare; 73 for glint diff, whose table
+    // keeps its own errors apart from the comparison's outcome (docs/diff.md#exit-codes).
     struct Command {
         std::string args;
         int refused_code;
@@ -61,7 +62,7 @@ protected:
                 {"render " + s + " --float " + t, 2},
                 {"truth " + s + " -o " + t, 2},
                 {"gallery " + (dir / "gallery.json").string() + " --out " + t, 2},
-                {"diff " + png + " " + png + " --out " + t, 6}};
+                {"diff " + png + " " + png + " --out " + t, 73}};
     }
     void make_reference_png() {
         ASSERT_TRUE(write_png(dir / "a.png", Image8(16, 16)).ok());

@@ -7,48 +7,38 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
-# Test-only dependency: the HTML report test (tests/html_report_browser_test.cpp) opens the report
-# in headless chromium and fails without it. Installed here, not in setup.sh, because only the
-# tests need it.
-if ! command -v chromium >/dev/null 2>&1; then
+# Installs the Debian packages given that are missing (as root), saying which test needs them;
+# `recommends` as the first argument also installs their recommended packages.
+install_missing() {
+  local apt_flags=(--no-install-recommends)
+  if [ "$1" = recommends ]; then
+    apt_flags=()
+    shift
+  fi
+  local why=$1
+  shift
+  local missing=()
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
   if [ "$(id -u)" -ne 0 ]; then
-    echo "test: chromium is missing; run as root (or apt-get install chromium) so the browser test can run" >&2
+    echo "test: ${missing[*]} missing ($why); run as root (or apt-get install ${missing[*]})" >&2
     exit 1
   fi
-  echo "test: installing chromium"
+  echo "test: installing ${missing[*]} ($why)"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -q
-  apt-get install -y -q chromium  # with its recommended fonts, as the test was checked
-fi
+  apt-get install -y -q "${apt_flags[@]}" "${missing[@]}"
+}
 
-# Test-only dependency: the fuzz targets need clang's libFuzzer.
-if ! command -v clang++-14 >/dev/null 2>&1; then
-  if [ "$(id -u)" -ne 0 ]; then
-    echo "test: clang-14 is missing; run as root (or apt-get install clang-14) so the fuzz targets can build" >&2
-    exit 1
-  fi
-  echo "test: installing clang-14"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -q
-  apt-get install -y -q --no-install-recommends clang-14
-fi
-
-# Test-only dependencies of tests/ci_recipes_check.py (the docs/ci/ recipes): a YAML parser and
-# shellcheck.
-ci_missing=()
-for p in python3-yaml shellcheck; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || ci_missing+=("$p")
-done
-if [ ${#ci_missing[@]} -gt 0 ]; then
-  if [ "$(id -u)" -ne 0 ]; then
-    echo "test: ${ci_missing[*]} missing; run as root (or apt-get install ${ci_missing[*]})" >&2
-    exit 1
-  fi
-  echo "test: installing ${ci_missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -q
-  apt-get install -y -q --no-install-recommends "${ci_missing[@]}"
-fi
+# Test-only dependencies, installed here, not in setup.sh, because only the tests need them:
+# chromium opens the HTML reports (tests/html_report_browser_test.cpp; with its recommended fonts,
+# as the test was checked), clang 14 builds the libFuzzer targets, and python3-yaml and shellcheck
+# check the docs/ci/ recipes (tests/ci_recipes_check.py).
+install_missing recommends "the HTML report tests" chromium
+install_missing "the fuzz targets" clang-14
+install_missing "the CI recipe checks" python3-yaml shellcheck
 
 scripts/setup.sh build-ci -DGLINT_WERROR=ON
 ctest --test-dir build-ci --output-on-failure -j "$jobs"

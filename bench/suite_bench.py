@@ -5,6 +5,7 @@
   render    one `glint render` process per case, as a shell loop would do it
   gl        one GL fixed-function peer process per case (bench/osmesa_peer.cpp, --once), with
             Gouraud standing in for Phong (GL 1.x has no per-pixel lighting)
+  gl2       the same, with the peer's OpenGL 2 per-pixel program for the Phong cases
   shards2   `glint check --shard 1/2` and `--shard 2/2` at the same time (throughput of 2 vs 1)
 
 Every variant renders the same cases at the same sizes (read from a check run's report.json).
@@ -87,9 +88,9 @@ def main():
             run([glint, "render", c["scene"], "-q", "--shading", c["shading"], "--size", f"{c['width']}x{c['height']}",
                  "-o", os.path.join(tmp, "render-" + c["name"] + ".png")], env=env)
 
-    def gl():
+    def gl(per_pixel=False):
         for c in cases:
-            mode = "gouraud" if c["shading"] == "phong" else c["shading"]
+            mode = "gouraud" if c["shading"] == "phong" and not per_pixel else c["shading"]
             run([peer, c["scene"], "--shading", mode, "--size", f"{c['width']}x{c['height']}", "--once",
                  "--out", os.path.join(tmp, "gl-" + c["name"] + ".png")], env=env)
 
@@ -108,6 +109,7 @@ def main():
     variants = [("check", check), ("render", render), ("shards2", shards2)]
     if not a.skip_gl:
         variants.append(("gl", gl))
+        variants.append(("gl2", lambda: gl(per_pixel=True)))
     times = {name: [] for name, _ in variants}
     cpus = {name: [] for name, _ in variants}
     busiest = []
@@ -125,13 +127,15 @@ def main():
     print(f"| variant | {n} cases: wall, median of {a.reps} | CPU (user+sys) | wall vs one `glint check` |")
     print("|---|---:|---:|---:|")
     labels = {"check": "one `glint check` process", "render": f"{n} `glint render` processes",
-              "gl": f"{n} GL fixed-function peer processes", "shards2": "2 shards at once (`--shard 1/2`, `2/2`)"}
+              "gl": f"{n} GL fixed-function peer processes", "gl2": f"{n} GL peer processes, GL 2 per-pixel for Phong",
+              "shards2": "2 shards at once (`--shard 1/2`, `2/2`)"}
     for name, _ in variants:
         print(f"| {labels[name]} | {med[name]:.2f} s | {cpu[name]:.2f} s | {med[name] / med['check']:.2f}x |")
     print()
     b = statistics.median(busiest)
     print(f"render / check = {med['render'] / med['check']:.2f}x wall, {cpu['render'] / cpu['check']:.2f}x CPU; "
           + (f"gl / check = {med['gl'] / med['check']:.2f}x wall, {cpu['gl'] / cpu['check']:.2f}x CPU; " if "gl" in med else "")
+          + (f"gl2 / check = {med['gl2'] / med['check']:.2f}x wall, {cpu['gl2'] / cpu['check']:.2f}x CPU; " if "gl2" in med else "")
           + f"2 shards / 1: {med['check'] / med['shards2']:.2f}x measured wall throughput; busier shard {b:.2f} s CPU, "
           + f"so {cpu['check'] / b:.2f}x on two free cores")
     print("raw: " + json.dumps({"wall": {k: [round(x, 3) for x in v] for k, v in times.items()},

@@ -164,6 +164,7 @@ TEST_F(CheckCli, FourConcurrentShardsMergeIntoTheUnshardedReport) {
                            (dir / "bad").string());
     EXPECT_EQ(twice.code, 65) << twice.out;
     EXPECT_NE(twice.out.find("given twice"), std::string::npos) << twice.out;
+    EXPECT_EQ(run_cli("check --merge " + (dir / "s1").string() + " --shard 1/4 --out " + (dir / "bad").string()).code, 64);
     EXPECT_FALSE(fs::exists(dir / "bad")) << "a refused merge writes nothing";
 }
 

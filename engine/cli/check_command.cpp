@@ -151,7 +151,8 @@ int run_check(const std::vector<std::string>& argv) {
         return report_usage(input_error("glint check: --update refused: CI is set, and a CI run must not write goldens "
                                         "(add --force if this job is meant to)"));
     if (args.has("--merge")) {
-        if (args.has("--list")) return report_usage(input_error("glint check: --list does not go with --merge"));
+        for (const char* flag : {"--list", "--shard", "--shard-count", "--device", "--no-pipeline-cache"})
+            if (args.has(flag)) return report_usage(input_error(std::string("glint check: ") + flag + " does not go with --merge"));
         return run_merge(args, out, quiet);
     }
     if (args.positional.size() != 1) return report_usage(input_error("glint check: expected one suite manifest (SUITE.json)"));

@@ -45,16 +45,27 @@ bool convex(const std::vector<P2>& p) {
     const size_t n = p.size();
     if (n < 4) return true;
     const double eps = tolerance(p);
-    double turning = 0; // total exterior angle: 2*pi for a ring that winds once
-    for (size_t i = 0; i < n; ++i) {
-        const P2 a = p[i], b = p[(i + 1) % n], c = p[(i + 2) % n];
-        const double z = cross(a, b, c);
-        if (z < -eps) return false;
-        const double dx1 = b.x - a.x, dy1 = b.y - a.y, dx2 = c.x - b.x, dy2 = c.y - b.y;
-        turning += std::atan2(dx1 * dy2 - dy1 * dx2, dx1 * dx2 + dy1 * dy2);
+    // Left turns everywhere, and winding once: walking a convex ring, the edge direction's x and
+    // y components each change sign at most twice. A pentagram turns left at every corner but
+    // winds twice (four changes). No trigonometry, so the common case (quads) stays cheap.
+    int x_changes = 0, y_changes = 0;
+    double last_dx = 0, last_dy = 0;
+    // Two laps: the first finds the last non-zero components, the second counts the changes
+    // around the whole ring (axis-parallel edges carry no sign).
+    for (size_t i = 0; i < 2 * n; ++i) {
+        const P2 a = p[i % n], b = p[(i + 1) % n];
+        if (i < n && cross(a, b, p[(i + 2) % n]) < -eps) return false;
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        if (dx != 0) {
+            if (i >= n && last_dx != 0 && (dx > 0) != (last_dx > 0)) ++x_changes;
+            last_dx = dx;
+        }
+        if (dy != 0) {
+            if (i >= n && last_dy != 0 && (dy > 0) != (last_dy > 0)) ++y_changes;
+            last_dy = dy;
+        }
     }
-    // A pentagram turns left at every corner but winds twice (4*pi): not convex.
-    return std::fabs(turning - 2 * M_PI) < 1e-3;
+    return x_changes <= 2 && y_changes <= 2;
 }
 
 // Whether q lies inside or on triangle (a, b, c), counter-clockwise.

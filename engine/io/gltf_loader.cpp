@@ -274,8 +274,8 @@ int type_components(int type) {
 }
 
 // A checked window onto an accessor's elements: element i starts at data + i * stride and holds
-// `components` values of `component_type`, all inside the buffer. data == nullptr means an
-// accessor without a bufferView (all zeros, as the spec says).
+// `components` values of `component_type`, all inside the buffer. data == nullptr would be an
+// accessor without a bufferView (all zeros); view() refuses those, so data is always set.
 struct AccessorView {
     const unsigned char* data = nullptr;
     size_t count = 0;
@@ -413,7 +413,13 @@ private:
         v.components = components;
         v.normalized = a.normalized;
         const uint64_t element = uint64_t(components) * uint64_t(component_bytes(a.componentType));
-        if (a.bufferView < 0) return v; // zeros
+        // Without a bufferView the spec makes every element zero unless a sparse part overrides
+        // them, and glint reads no sparse accessors: all zeros draws nothing, and would let a
+        // 400-byte file claim 16 million vertices of work (found by fuzzing: 16 s under ASan).
+        if (a.bufferView < 0) {
+            fail(name + ": has no bufferView, so its " + std::to_string(a.count) +
+                 " elements would all be zero (glint reads no sparse accessors)");
+        }
 
         if (size_t(a.bufferView) >= g_.bufferViews.size()) {
             fail(name + ": bufferView " + std::to_string(a.bufferView) + " does not exist (the file has " +

@@ -235,6 +235,9 @@ gl("accessor_sparse.gltf",
    with_("accessors", [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
                         "sparse": {"count": 1, "indices": {"bufferView": 0, "componentType": 5125},
                                    "values": {"bufferView": 0}}}]), "sparse")
+# No bufferView: 16 million zeros claimed by a 400-byte file (a fuzz finding).
+gl("accessor_no_buffer_view.gltf",
+   with_("accessors", [{"componentType": 5126, "count": 15999999, "type": "VEC3"}]), "has no bufferView")
 gl("accessor_view_missing.gltf",
    with_("accessors", [{"bufferView": 5, "componentType": 5126, "count": 3, "type": "VEC3"}]), "bufferView 5")
 gl("view_past_buffer.gltf", with_("bufferViews", [{"buffer": 0, "byteLength": 1000}]), "past the end")

@@ -24,6 +24,7 @@ int png(const uint8_t* data, size_t size);        // read_image_header + read_im
 int pfm(const uint8_t* data, size_t size);        // the same for a .pfm
 int gallery(const uint8_t* data, size_t size);    // load_gallery_spec + load_gallery_scene
 int args(const uint8_t* data, size_t size);       // the CLI's parse_args; NUL separates arguments
+int suite(const uint8_t* data, size_t size);      // glint check's load_suite + the cases' scenes
 
 struct NamedTarget {
     const char* name; // the folder name under fuzz/corpus and fuzz/regressions
@@ -32,6 +33,7 @@ struct NamedTarget {
 inline constexpr NamedTarget kTargets[] = {
     {"scene_json", scene_json}, {"gltf", gltf}, {"glb", glb},         {"obj", obj},
     {"png", png},               {"pfm", pfm},   {"gallery", gallery}, {"args", args},
+    {"suite", suite},
 };
 
 } // namespace glint::fuzz

@@ -11,7 +11,7 @@ build="$1"
 budget="$2"
 shift 2
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene_json gltf glb obj png pfm gallery args)
+[ ${#targets[@]} -gt 0 ] || targets=(scene_json gltf glb obj png pfm gallery args suite)
 
 # The targets write each input to a scratch file (fuzz/scratch.h): on tmpfs that is ~30x faster
 # than on disk.
@@ -28,6 +28,7 @@ for t in "${targets[@]}"; do
     png)        dict=image; max_len=65536; extra=(tests/data/hostile/png) ;;
     pfm)        dict=image; max_len=16384; extra=(tests/data/hostile/pfm) ;;
     args)       dict=args; max_len=4096; extra=() ;;
+    suite)      dict=json; max_len=16384; extra=() ;;
     *) echo "fuzz: unknown target $t" >&2; exit 2 ;;
   esac
   work="$build/fuzz-corpus/$t"

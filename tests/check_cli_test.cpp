@@ -9,7 +9,6 @@
 
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -48,8 +47,40 @@ nlohmann::json without_seconds(nlohmann::json j) {
     }
     return j;
 }
-std::string strip_html_times(const std::string& s) { return std::regex_replace(s, std::regex("<span class=\"t\">[^<]*</span>"), ""); }
-std::string strip_junit_times(const std::string& s) { return std::regex_replace(s, std::regex("time=\"[^\"]*\""), ""); }
+// Removes every span from `open` to the end of the next `close`, e.g. the timings of a report.
+// (No std::regex: GCC 12's -Wmaybe-uninitialized fires inside <regex> in the ASan build.)
+std::string strip_between(const std::string& s, const std::string& open, const std::string& close) {
+    std::string out;
+    size_t pos = 0;
+    while (true) {
+        size_t a = s.find(open, pos);
+        if (a == std::string::npos) break;
+        size_t b = s.find(close, a + open.size());
+        if (b == std::string::npos) break;
+        out.append(s, pos, a - pos);
+        pos = b + close.size();
+    }
+    out.append(s, pos, std::string::npos);
+    return out;
+}
+std::string strip_html_times(const std::string& s) { return strip_between(s, "<span class=\"t\">", "</span>"); }
+std::string strip_junit_times(const std::string& s) { return strip_between(s, "time=\"", "\""); }
+// A line that starts with "fail", spaces, then `rest`.
+bool has_fail_line(const std::string& out, const std::string& rest) {
+    size_t start = 0;
+    while (start <= out.size()) {
+        size_t end = out.find('\n', start);
+        std::string line = out.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        if (line.rfind("fail ", 0) == 0) {
+            size_t i = 4;
+            while (i < line.size() && line[i] == ' ') ++i;
+            if (line.compare(i, rest.size(), rest) == 0) return true;
+        }
+        if (end == std::string::npos) break;
+        start = end + 1;
+    }
+    return false;
+}
 
 const char* kScene = R"({
   "image": {"width": 48, "height": 32},
@@ -207,7 +238,7 @@ TEST_F(CheckCli, VerdictsMissingGoldensAndUpdateListNewChangedDeleted) {
     ASSERT_TRUE(write_png(dir / "golden" / "b.phong.png", changed).ok());
     CliRun fails = run_cli("check " + suite.string() + " --out " + out.string());
     EXPECT_EQ(fails.code, 2) << fails.out;
-    EXPECT_TRUE(std::regex_search(fails.out, std::regex("(^|\n)fail +b\\.phong: "))) << fails.out;
+    EXPECT_TRUE(has_fail_line(fails.out, "b.phong: ")) << fails.out;
     ASSERT_TRUE(write_png(dir / "golden" / "a.flat.png", Image8(7, 7)).ok());
     EXPECT_EQ(run_cli("check " + suite.string() + " --out " + out.string()).code, 3);
     j = nlohmann::json::parse(read_text(out / "report.json"));

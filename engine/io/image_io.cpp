@@ -65,9 +65,10 @@ Status check_dimensions(const std::filesystem::path& path, uint64_t width, uint6
     return Ok{};
 }
 
-// Reads a whole file, refusing files over max_file_bytes. Reads until EOF instead of trusting
-// the size from fstat, so a file that grows while read still cannot exceed the limit.
-Result<std::vector<uint8_t>> read_file_limited(const std::filesystem::path& path) {
+// Reads a file: the whole of it, refusing files over max_file_bytes, or with `prefix` only its
+// first `prefix` bytes (fewer when the file is shorter). Reads until EOF instead of trusting the
+// size from fstat, so a file that grows while read still cannot exceed the limit.
+Result<std::vector<uint8_t>> read_file_limited(const std::filesystem::path& path, size_t prefix = 0) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
         const int err = errno;
@@ -77,17 +78,20 @@ Result<std::vector<uint8_t>> read_file_limited(const std::filesystem::path& path
         return runtime_error(std::move(message));
     }
     struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && uint64_t(st.st_size) > max_file_bytes) {
+    if (!prefix && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && uint64_t(st.st_size) > max_file_bytes) {
         ::close(fd);
         return input_error(path.string() + ": file is too large (" + std::to_string(st.st_size) +
                            " bytes; at most " + std::to_string(max_file_bytes) + ")");
     }
     std::vector<uint8_t> bytes;
-    if (S_ISREG(st.st_mode) && st.st_size > 0)
+    if (!prefix && S_ISREG(st.st_mode) && st.st_size > 0)
         bytes.reserve(size_t(st.st_size));
     uint8_t chunk[1 << 16];
     for (;;) {
-        const ssize_t n = ::read(fd, chunk, sizeof chunk);
+        const size_t want = prefix ? std::min(sizeof chunk, prefix - bytes.size()) : sizeof chunk;
+        if (want == 0)
+            break;
+        const ssize_t n = ::read(fd, chunk, want);
         if (n < 0) {
             if (errno == EINTR)
                 continue;
@@ -100,7 +104,7 @@ Result<std::vector<uint8_t>> read_file_limited(const std::filesystem::path& path
         }
         if (n == 0)
             break;
-        if (bytes.size() + size_t(n) > max_file_bytes) {
+        if (!prefix && bytes.size() + size_t(n) > max_file_bytes) {
             ::close(fd);
             return input_error(path.string() + ": file is too large (more than " +
                                std::to_string(max_file_bytes) + " bytes)");
@@ -537,34 +541,10 @@ Status write_image(const std::filesystem::path& path, const ImageF& image, bool 
 }
 
 Result<ImageHeader> read_image_header(const std::filesystem::path& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        const int err = errno;
-        std::string message = "cannot read " + path.string() + ": " + errno_text(err);
-        if (err == ENOENT || err == ENOTDIR)
-            return input_error(std::move(message));
-        return runtime_error(std::move(message));
-    }
-    std::vector<uint8_t> b(max_header_bytes);
-    size_t got = 0;
-    while (got < b.size()) {
-        const ssize_t n = ::read(fd, b.data() + got, b.size() - got);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n < 0) {
-            const int err = errno;
-            ::close(fd);
-            std::string message = "cannot read " + path.string() + ": " + errno_text(err);
-            if (err == EISDIR)
-                return input_error(std::move(message));
-            return runtime_error(std::move(message));
-        }
-        if (n == 0)
-            break;
-        got += size_t(n);
-    }
-    ::close(fd);
-    b.resize(got);
+    Result<std::vector<uint8_t>> read = read_file_limited(path, max_header_bytes);
+    if (!read)
+        return read.error();
+    const std::vector<uint8_t>& b = *read;
     if (b.size() >= 8 && png_sig_cmp(b.data(), 0, 8) == 0) {
         // IHDR must be the first chunk: length 13, then width and height, big-endian.
         if (b.size() < 24 || std::memcmp(b.data() + 12, "IHDR", 4) != 0)

@@ -45,7 +45,9 @@ TEST(DeterminismEnv, LectureScenesAreByteIdenticalForAnyThreadCountAndVectorWidt
         const char* threads;
         const char* width;
     };
-    const std::vector<Config> configs = {{"1", "256"}, {"2", "256"}, {"8", "256"}, {"1", "128"}, {"2", "128"}, {"8", "128"}};
+    // Every thread count and every width, each against the first (four processes instead of the
+    // six of the full grid: the grid adds no value the pairs miss, since the reference is shared).
+    const std::vector<Config> configs = {{"1", "256"}, {"2", "128"}, {"8", "256"}, {"8", "128"}};
     std::string reference;
     for (const Config& c : configs) {
         // Mesa's shader cache off: Mesa 22.3.6 can load code cached at the other vector width

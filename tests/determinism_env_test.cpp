@@ -45,8 +45,8 @@ TEST(DeterminismEnv, LectureScenesAreByteIdenticalForAnyThreadCountAndVectorWidt
         const char* threads;
         const char* width;
     };
-    // Every thread count and every width, each against the first (four processes instead of the
-    // six of the full grid: the grid adds no value the pairs miss, since the reference is shared).
+    // Every thread count and every width, each compared with the first: four processes, which
+    // cover each value of both variables (the full 3 x 2 grid took half as long again in CI).
     const std::vector<Config> configs = {{"1", "256"}, {"2", "128"}, {"8", "256"}, {"8", "128"}};
     std::string reference;
     for (const Config& c : configs) {

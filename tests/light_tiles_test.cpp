@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 namespace glint {
 namespace {
@@ -38,6 +39,14 @@ Rendered render8(Renderer& r, const Scene& s) {
     return {img ? std::move(img.value()) : Image8(1, 1), r.stats()};
 }
 
+// The scene rendered with light culling off, then on.
+std::pair<Rendered, Rendered> render_without_and_with_culling(Renderer& r, Scene s) {
+    s.render.light_culling = false;
+    Rendered all = render8(r, s);
+    s.render.light_culling = true;
+    return {std::move(all), render8(r, s)};
+}
+
 bool same_bytes(const Image8& a, const Image8& b) {
     return a.width == b.width && a.height == b.height && a.rgba == b.rgba;
 }
@@ -46,10 +55,7 @@ TEST(LightTiles, ExactCullOfRangedLightsKeepsTheImageByteIdentical) {
     auto r = test::make_renderer();
     ASSERT_TRUE(r);
     Scene s = load("scenes/many_lights.json", 256);
-    s.render.light_culling = false;
-    Rendered all = render8(*r, s);
-    s.render.light_culling = true;
-    Rendered culled = render8(*r, s);
+    auto [all, culled] = render_without_and_with_culling(*r, s);
     EXPECT_EQ(all.stats.light_rects, 1u);
     EXPECT_GT(culled.stats.light_rects, 1u);
     // 64 lights with 2.5-unit ranges over a 16-unit floor: most tiles need a handful.
@@ -72,10 +78,7 @@ TEST(LightTiles, ExactCullOfSpotConesKeepsTheImageByteIdentical) {
     smooth.outer_cone_deg = 15;
     smooth.inner_cone_deg = 10;
     s.lights.push_back(smooth);
-    s.render.light_culling = false;
-    Rendered all = render8(*r, s);
-    s.render.light_culling = true;
-    Rendered culled = render8(*r, s);
+    auto [all, culled] = render_without_and_with_culling(*r, s);
     EXPECT_GT(culled.stats.light_rects, 1u) << "the spots' cones should leave tiles without them";
     EXPECT_TRUE(same_bytes(all.image, culled.image));
     EXPECT_EQ(r->validation_messages(), 0u);

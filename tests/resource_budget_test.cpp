@@ -45,7 +45,8 @@ TEST(ResourceBudget, AttachmentsAreCountedPerSample) {
 TEST(ResourceBudget, MeshesCountTheirVertexAndIndexBuffers) {
     FrameData data;
     data.vertices.resize(1000);
-    data.indices.resize(3000);
+    data.gouraud_indices.resize(1000);
+    data.phong_indices.resize(2000);
     FrameFootprint f = estimate_frame(frame(16, 1), data, false);
     EXPECT_EQ(f.meshes, 1000 * sizeof(gpu::Vertex) + 3000 * 4);
 }

@@ -9,34 +9,9 @@
 
 namespace glint {
 
-Shape retessellate(const Shape& shape, int level) {
-    if (level <= 0) return shape;
-    Shape out = shape;
-    std::visit(
-        [&](auto& s) {
-            using T = std::decay_t<decltype(s)>;
-            if constexpr (std::is_same_v<T, SphereShape> || std::is_same_v<T, TorusShape>) {
-                s.segments = 2 * level;
-                s.rings = level;
-            } else if constexpr (std::is_same_v<T, CylinderShape> || std::is_same_v<T, DiskShape>) {
-                s.segments = 2 * level;
-            } else if constexpr (std::is_same_v<T, IcosphereShape>) {
-                s.subdivisions = std::clamp(int(std::lround(std::log2(std::max(1.0, level / 2.0)))), 0, 7);
-            } else if constexpr (std::is_same_v<T, PlaneShape>) {
-                s.subdivisions = std::max(1, level / 2);
-            } else if constexpr (std::is_same_v<T, CubeShape>) {
-                s.subdivisions = std::max(1, level / 8);
-            } else if constexpr (std::is_same_v<T, TeapotShape>) {
-                s.tessellation = std::max(1, level / 4);
-            }
-        },
-        out);
-    return out;
-}
-
 Scene apply_configuration(const Scene& scene, const Configuration& c) {
     Scene s = scene;
-    s.render.shading = c.shading;
+    set_scene_shading(s, c.shading);
     if (c.tessellation > 0)
         for (Object& o : s.objects) o.shape = retessellate(o.shape, c.tessellation);
     if (c.area_samples > 0) s.render.area_samples = c.area_samples;
@@ -44,6 +19,21 @@ Scene apply_configuration(const Scene& scene, const Configuration& c) {
 }
 
 const char* shading_name(Shading s) { return s == Shading::flat ? "flat" : s == Shading::gouraud ? "gouraud" : "phong"; }
+
+std::string shading_summary(const Scene& scene) {
+    int count[3] = {0, 0, 0};
+    for (const Object& o : scene.objects) ++count[int(shading_of(scene, o))];
+    int modes = (count[0] > 0) + (count[1] > 0) + (count[2] > 0);
+    if (modes <= 1) {
+        for (Shading s : {Shading::flat, Shading::gouraud, Shading::phong})
+            if (count[int(s)] > 0) return shading_name(s);
+        return shading_name(scene.render.shading);
+    }
+    std::string out = "mixed (";
+    for (Shading s : {Shading::flat, Shading::gouraud, Shading::phong})
+        if (count[int(s)] > 0) out += (out.size() > 7 ? ", " : "") + std::to_string(count[int(s)]) + " " + shading_name(s);
+    return out + ")";
+}
 
 std::string configuration_label(const Configuration& c) {
     std::string s(1, char(std::toupper(shading_name(c.shading)[0])));

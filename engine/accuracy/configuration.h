@@ -3,6 +3,8 @@
 // what it costs.
 #pragma once
 
+#include "scene/tessellation_level.h"
+
 #include <glint/scene.h>
 
 #include <string>
@@ -15,12 +17,6 @@ struct Configuration {
     int area_samples = 0;  // per area light; 0 keeps the scene's own counts
 };
 
-// The tessellation that level L gives each procedural shape (model files are left as they are):
-//   sphere segments 2L, rings L; torus segments 2L, rings L; cylinder and disk segments 2L;
-//   icosphere subdivisions round(log2(L/2)) clamped to [0, 7]; plane subdivisions max(1, L/2);
-//   cube subdivisions max(1, L/8); teapot max(1, L/4) per patch edge; zigzag unchanged (its
-//   folds are the geometry, not an approximation).
-Shape retessellate(const Shape& shape, int level);
 
 // The scene with the configuration applied.
 Scene apply_configuration(const Scene& scene, const Configuration& config);
@@ -28,6 +24,8 @@ Scene apply_configuration(const Scene& scene, const Configuration& config);
 // Short label for charts: "P32 s8" = Phong, level 32, 8 area samples ("-" for the scene's own).
 std::string configuration_label(const Configuration& config);
 const char* shading_name(Shading shading);
+// "phong" when every object has the scene's mode, else e.g. "mixed (2 flat, 2 gouraud, 1 phong)".
+std::string shading_summary(const Scene& scene);
 
 // Work model (deterministic, in units of one lighting evaluation of one light): the model
 // evaluations a variant makes (flat: 3 vertices per triangle, Gouraud: once per vertex, Phong:

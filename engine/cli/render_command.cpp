@@ -216,7 +216,7 @@ int run_render(const std::vector<std::string>& argv) {
         j["driver"] = r.device().driver_info;
         j["width"] = scene->render.width;
         j["height"] = scene->render.height;
-        j["shading"] = shading_name(scene->render.shading);
+        j["shading"] = shading_summary(*scene);
         j["msaa"] = scene->render.msaa;
         j["triangles"] = stats.triangles;
         j["lights"] = stats.lights;
@@ -241,7 +241,7 @@ int run_render(const std::vector<std::string>& argv) {
         std::printf("%s: %dx%d %s on %s, %u triangles, %u lights; device %.1f ms, prepare %.1f ms, draw %.1f ms, "
                     "write %.1f ms%s%s%s%s\n",
                     args.positional[0].c_str(), scene->render.width, scene->render.height,
-                    shading_name(scene->render.shading), r.device().name.c_str(), stats.triangles, stats.lights,
+                    shading_summary(*scene).c_str(), r.device().name.c_str(), stats.triangles, stats.lights,
                     create_ms, stats.prepare_ms, stats.draw_ms, write_ms, png || pfm ? " -> " : "",
                     png ? png->c_str() : "", png && pfm ? ", " : "", pfm ? pfm->c_str() : "");
     }

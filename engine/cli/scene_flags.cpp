@@ -36,6 +36,8 @@ Status apply_flags(const Args& args, Scene& scene) {
                                      {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}});
         !s)
         return s;
+    // A flag overrides the whole scene, objects that choose their own shading included.
+    if (args.has("--shading")) set_scene_shading(scene, r.shading);
     if (Status s = set_enum<SpecularModel>(args, "--specular", r.specular,
                                            {{"phong", SpecularModel::phong}, {"blinn", SpecularModel::blinn}});
         !s)
@@ -84,7 +86,7 @@ Status apply_flags(const Args& args, Scene& scene) {
 
 const std::vector<OptionSpec>& scene_flag_specs() {
     static const std::vector<OptionSpec> specs = {
-        {"--shading", "", "MODE", "flat | gouraud | phong"},
+        {"--shading", "", "MODE", "flat | gouraud | phong, for every object (overrides objects' own \"shading\")"},
         {"--specular", "", "MODEL", "phong ((R.V)^n) | blinn ((N.H)^n, as OpenGL)"},
         {"--viewer", "", "VIEWER", "local | infinite"},
         {"--two-sided", "", "", "light back faces with the flipped normal"},

@@ -78,7 +78,7 @@ Result<Scene> load_gallery_scene(const GallerySpec& spec, const GalleryEntry& en
     auto scene = load_scene_file(entry.scene);
     if (!scene) return scene.error();
     Scene& s = *scene;
-    if (entry.shading) s.render.shading = *entry.shading;
+    if (entry.shading) set_scene_shading(s, *entry.shading);
     if (entry.area_samples) s.render.area_samples = *entry.area_samples;
     if (entry.pattern)
         for (Light& l : s.lights) l.pattern = *entry.pattern;

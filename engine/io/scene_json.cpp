@@ -8,6 +8,7 @@
 
 #include "io/json_reader.h"
 #include "io/scene_defaults.h"
+#include "scene/tessellation_level.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -44,6 +45,7 @@ constexpr double max_attenuation = 1e6;
 constexpr double max_angle = 1e6;                 // rotate_deg (any angle, but finite)
 constexpr int max_image_size = 16384;
 constexpr int max_segments = 65536;               // any single tessellation count
+constexpr int max_tessellation_level = 1024;      // an object's "tessellation" (sphere: 2048 x 1024)
 constexpr uint64_t max_shape_faces = uint64_t(1) << 22; // ~4M faces per primitive
 constexpr uint64_t max_scene_faces = uint64_t(1) << 23; // ~8M faces in all
 constexpr size_t max_objects = 100000;
@@ -238,7 +240,7 @@ void count_faces(uint64_t faces, const std::string& path, Context& ctx) {
     }
 }
 
-Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
+Shape parse_shape(const Json& j, const std::string& path) {
     ObjectReader r(j, path, "a shape");
     enum class Type { sphere, icosphere, plane, cube, cylinder, torus, teapot, zigzag, disk };
     Type type = json_io::read_enum<Type>(
@@ -246,7 +248,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         {{"sphere", Type::sphere}, {"icosphere", Type::icosphere}, {"plane", Type::plane},
          {"cube", Type::cube}, {"cylinder", Type::cylinder}, {"torus", Type::torus},
          {"teapot", Type::teapot}, {"zigzag", Type::zigzag}, {"disk", Type::disk}});
-    auto u64 = [](int v) { return uint64_t(v); };
 
     Shape shape;
     switch (type) {
@@ -255,7 +256,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         s.radius = r.number("radius", positive_length).value_or(s.radius);
         s.segments = r.integer("segments", 3, max_segments).value_or(s.segments);
         s.rings = r.integer("rings", 2, max_segments).value_or(s.rings);
-        count_faces(u64(s.segments) * u64(s.rings), path, ctx);
         shape = s;
         break;
     }
@@ -263,7 +263,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         IcosphereShape s;
         s.radius = r.number("radius", positive_length).value_or(s.radius);
         s.subdivisions = r.integer("subdivisions", 0, 16).value_or(s.subdivisions);
-        count_faces(uint64_t(20) << (2 * s.subdivisions), path, ctx); // 20 * 4^s
         shape = s;
         break;
     }
@@ -271,7 +270,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         PlaneShape s;
         s.size = r.number("size", positive_length).value_or(s.size);
         s.subdivisions = r.integer("subdivisions", 1, 4096).value_or(s.subdivisions);
-        count_faces(u64(s.subdivisions) * u64(s.subdivisions), path, ctx);
         shape = s;
         break;
     }
@@ -279,7 +277,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         CubeShape s;
         s.size = r.number("size", positive_length).value_or(s.size);
         s.subdivisions = r.integer("subdivisions", 1, 4096).value_or(s.subdivisions);
-        count_faces(6 * u64(s.subdivisions) * u64(s.subdivisions), path, ctx);
         shape = s;
         break;
     }
@@ -289,7 +286,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         s.height = r.number("height", positive_length).value_or(s.height);
         s.segments = r.integer("segments", 3, max_segments).value_or(s.segments);
         s.caps = r.boolean("caps").value_or(s.caps);
-        count_faces(3 * u64(s.segments), path, ctx); // side quads, caps at worst as fans
         shape = s;
         break;
     }
@@ -305,7 +301,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
                  "minor_radius must be < major_radius, got minor " + format_number(s.minor_radius) +
                      " and major " + format_number(s.major_radius));
         }
-        count_faces(u64(s.segments) * u64(s.rings), path, ctx);
         shape = s;
         break;
     }
@@ -313,7 +308,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         TeapotShape s;
         s.size = r.number("size", positive_length).value_or(s.size);
         s.tessellation = r.integer("tessellation", 1, 256).value_or(s.tessellation);
-        count_faces(32 * u64(s.tessellation) * u64(s.tessellation), path, ctx);
         shape = s;
         break;
     }
@@ -323,7 +317,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         s.depth = r.number("depth", positive_length).value_or(s.depth);
         s.amplitude = r.number("amplitude", {0, max_coordinate}).value_or(s.amplitude);
         s.folds = r.integer("folds", 1, max_segments).value_or(s.folds);
-        count_faces(2 * u64(s.folds), path, ctx);
         shape = s;
         break;
     }
@@ -331,7 +324,6 @@ Shape parse_shape(const Json& j, const std::string& path, Context& ctx) {
         DiskShape s;
         s.radius = r.number("radius", positive_length).value_or(s.radius);
         s.segments = r.integer("segments", 3, max_segments).value_or(s.segments);
-        count_faces(u64(s.segments), path, ctx);
         shape = s;
         break;
     }
@@ -484,8 +476,15 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
     const Json* mesh = r.get("mesh");
     if (shape && mesh) fail(r.path_of("mesh"), "an object has a shape or a mesh, not both");
     if (!shape && !mesh) r.require("shape", "an object needs a shape (or a mesh)");
-    if (shape) object.shape = parse_shape(*shape, r.path_of("shape"), ctx);
+    if (shape) object.shape = parse_shape(*shape, r.path_of("shape"));
     if (shape) r.forbid("camera", "only a mesh object can choose one of its model's cameras");
+    if (auto level = r.integer("tessellation", 1, max_tessellation_level)) {
+        if (!shape) fail(r.path_of("tessellation"), "only a shape has a tessellation level (a mesh is used as it is)");
+        object.shape = retessellate(object.shape, *level);
+    }
+    if (shape) count_faces(shape_face_count(object.shape), r.path_of("shape"), ctx);
+    object.shading = r.enumeration<Shading>(
+        "shading", {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}});
 
     ModelOptions model_options;
     if (mesh) {
@@ -554,6 +553,7 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
         o.material = material ? *material : loaded->material_offset + mo.material;
         if (normals) o.normals = *normals;
         if (crease) o.crease_deg = *crease;
+        o.shading = object.shading;
         add(std::move(o));
     }
     const glm::dmat3 linear(object.transform);

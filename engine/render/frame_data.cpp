@@ -74,7 +74,6 @@ SceneForms light_forms(const std::vector<gpu::GlintLight>& packed, const Punctua
 
 Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
     FrameData d;
-    d.shading = scene.render.shading;
     std::vector<PunctualLight> lights = punctual_lights(scene.lights, scene.render.area_samples);
     const PunctualCounts counts = count_kinds(lights);
     if (counts.directional > kMaxDirectionalLights || counts.point > kMaxPointLights ||
@@ -90,7 +89,14 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
     d.frame = pack_frame(scene);
     d.triangle_count = uint32_t(w.triangle_count());
 
-    if (scene.render.shading == Shading::flat) {
+    std::vector<Shading> face_shading(w.face_count());
+    bool any_flat = false, any_smooth = false;
+    for (size_t f = 0; f < w.face_count(); ++f) {
+        face_shading[f] = shading_of(scene, scene.objects[w.face_objects[f]]);
+        (face_shading[f] == Shading::flat ? any_flat : any_smooth) = true;
+    }
+
+    if (any_flat) {
         auto vertex = [&](uint32_t v, dvec3 normal, dvec3 tint, uint32_t material, dvec3 point, bool lit) {
             gpu::FlatVertex fv{};
             put3(fv.position, w.positions[v]);
@@ -107,6 +113,7 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
             // vertex is Vulkan's provoking (first) one.
             for (size_t t = 0; t < w.triangle_count(); ++t) {
                 uint32_t f = w.triangle_faces[t], base = uint32_t(d.flat_vertices.size());
+                if (face_shading[f] != Shading::flat) continue;
                 uint32_t v0 = w.triangles[3 * t], v1 = w.triangles[3 * t + 1], pv = w.triangles[3 * t + 2];
                 for (uint32_t v : {pv, v0, v1})
                     vertex(v, w.normals[pv], w.tints[pv], w.face_materials[f], w.positions[pv], v == pv);
@@ -125,7 +132,7 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
                 uint32_t first = w.face_offsets[f], n = w.face_offsets[f + 1] - first;
                 const size_t t_begin = t;
                 while (t < w.triangle_count() && w.triangle_faces[t] == f) ++t;
-                if (n < 3) continue;
+                if (n < 3 || face_shading[f] != Shading::flat) continue;
                 dvec3 tint(0.0);
                 for (uint32_t i = 0; i < n; ++i) tint += w.tints[w.face_indices[first + i]];
                 tint /= double(n);
@@ -141,7 +148,8 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
                     vertex(w.face_indices[first + i], w.face_normals[f], tint, w.face_materials[f], w.face_centroids[f], lit[i] != 0);
             }
         }
-    } else {
+    }
+    if (any_smooth) {
         d.vertices.resize(w.positions.size());
         for (size_t i = 0; i < w.positions.size(); ++i) {
             put3(d.vertices[i].position, w.positions[i]);
@@ -149,7 +157,14 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
             put3(d.vertices[i].tint, w.tints[i]);
             d.vertices[i].material = w.materials[i];
         }
-        d.indices = w.triangles;
+        d.phong_triangles.assign(w.triangle_count(), 0);
+        for (size_t t = 0; t < w.triangle_count(); ++t) {
+            const Shading s = face_shading[w.triangle_faces[t]];
+            if (s == Shading::flat) continue;
+            std::vector<uint32_t>& out = s == Shading::gouraud ? d.gouraud_indices : d.phong_indices;
+            out.insert(out.end(), &w.triangles[3 * t], &w.triangles[3 * t] + 3);
+            d.phong_triangles[t] = s == Shading::phong;
+        }
     }
     return d;
 }

@@ -14,18 +14,27 @@
 
 namespace glint {
 
+// Objects may each have their own shading (Object::shading), so one frame holds up to three
+// streams: the flat objects' polygons in their own vertex stream, and the Gouraud and Phong
+// objects' triangles, which share one vertex stream (every world vertex) and differ only in the
+// pipeline that draws them.
 struct FrameData {
-    Shading shading = Shading::phong;
-    std::vector<gpu::Vertex> vertices;          // gouraud / phong
-    std::vector<uint32_t> indices;              // gouraud / phong
-    std::vector<gpu::FlatVertex> flat_vertices; // flat: each polygon's own corners
-    std::vector<uint32_t> flat_indices;         // flat: triangles, provoking (lit) vertex first
+    std::vector<gpu::Vertex> vertices;          // gouraud / phong objects: every world vertex
+    std::vector<uint32_t> gouraud_indices;      // triangles of the Gouraud objects, world order
+    std::vector<uint32_t> phong_indices;        // triangles of the Phong objects, world order
+    std::vector<uint8_t> phong_triangles;       // per world triangle: 1 when it is drawn by Phong
+    std::vector<gpu::FlatVertex> flat_vertices; // flat objects: each polygon's own corners
+    std::vector<uint32_t> flat_indices;         // flat objects: triangles, provoking (lit) vertex first
     std::vector<PunctualLight> punctual;        // directional, point, spot (see punctual.h)
     std::vector<gpu::GlintLight> lights;        // the same, packed
     std::vector<gpu::GlintMaterial> materials;
     gpu::GlintFrame frame{};
     SceneForms forms;                           // light counts and forms, vertex tints
     uint32_t triangle_count = 0;
+
+    bool draws(Shading s) const {
+        return !(s == Shading::flat ? flat_indices : s == Shading::gouraud ? gouraud_indices : phong_indices).empty();
+    }
 };
 
 gpu::GlintLight pack_light(const PunctualLight& light);
@@ -37,7 +46,7 @@ dmat4 view_projection(const Scene& scene); // world -> Vulkan clip space, in dou
 // spot; `tinted` as given.
 SceneForms light_forms(const std::vector<gpu::GlintLight>& packed, const PunctualCounts& counts, bool tinted);
 
-// Builds the arrays for scene.render.shading. Fails (input error) when the scene has more lights
+// Builds the arrays for each object's shading (shading_of). Fails (input error) when the scene has more lights
 // of a kind than a variant key can count.
 Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& world);
 

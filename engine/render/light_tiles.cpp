@@ -116,6 +116,10 @@ LightTilePlan plan_light_tiles(const WorldMesh& w, const std::vector<PunctualLig
     std::vector<uint8_t> reaches(nt * nl, 0);
     std::vector<double> bounds(opt.cutoff > 0 ? nt * nl : 0, 0.0);
     for (size_t t = 0; t < nt; ++t) {
+        if (opt.triangles && !(*opt.triangles)[t]) {
+            spans[t] = {0, 0, -1, -1};
+            continue;
+        }
         const uint32_t* v = &w.triangles[3 * t];
         bool behind = false;
         double minx = 1e300, miny = 1e300, maxx = -1e300, maxy = -1e300;

@@ -127,11 +127,13 @@ struct Renderer::Impl {
     VariantKey key; // of the last light set (they differ only in light counts and forms)
     gpu::GlintFrame frame{};
     VkClearColorValue background{};
-    vk::Buffer vertices, indices, lights, light_sets, materials;
-    // One draw per light rectangle: a single full-image draw unless light culling splits the image.
+    vk::Buffer flat_vertices, vertices, indices, lights, light_sets, materials;
+    // One draw per shading mode in the scene, and for Phong one per light rectangle when light
+    // culling splits the image.
     struct Draw {
         VkRect2D scissor{};
         VkPipeline pipeline = VK_NULL_HANDLE;
+        bool flat_stream = false;  // flat objects' polygons (their own vertex stream)
         uint32_t light_offset = 0; // dynamic offset of the rectangle's light set in light_sets
         uint32_t first_index = 0, index_count = 0;
     };
@@ -151,6 +153,7 @@ struct Renderer::Impl {
         vkDestroyPipelineLayout(d, layout, nullptr);
         vkDestroyDescriptorSetLayout(d, set_layout, nullptr);
         targets = {};
+        flat_vertices.reset();
         vertices.reset();
         indices.reset();
         lights.reset();
@@ -256,49 +259,69 @@ struct Renderer::Impl {
         const VkDeviceSize light_size = sizeof(gpu::GlintLight);
         bool lights_in_uniform = std::max<VkDeviceSize>(light_count, 1) * light_size <= ctx->info.max_uniform_buffer_range;
         LightTilePlan plan;
-        if (r.shading == Shading::phong && (r.light_culling || r.light_cutoff > 0) && lights_in_uniform &&
-            light_count > 0)
-            plan = plan_light_tiles(world, fd.punctual, scene.materials, view_projection(scene), r.width, r.height,
-                                    {kLightTile, r.light_cutoff / 255.0});
+        if (fd.draws(Shading::phong) && (r.light_culling || r.light_cutoff > 0) && lights_in_uniform && light_count > 0) {
+            LightTileOptions tiles{kLightTile, r.light_cutoff / 255.0, &fd.phong_triangles};
+            plan = plan_light_tiles(world, fd.punctual, scene.materials, view_projection(scene), r.width, r.height, tiles);
+        }
         // Splitting pays in frame time but costs a pipeline (and its JIT) per distinct light set:
         // without a cutoff, split only when it saves a real share of the light evaluations.
         if (!plan.trivial() && r.light_cutoff <= 0 &&
             plan.lights_per_pixel_kept > kMinCullKept * plan.lights_per_pixel_full)
             plan = {};
-        if (plan.trivial()) {
+        const bool split = !plan.trivial();
+        // Light set `full_set` holds every light: the unsplit Phong draw and the flat and Gouraud
+        // draws (their lights are not culled) read it.
+        uint32_t full_set = UINT32_MAX; // none: a split image of Phong objects only
+        if (!split) {
             plan.sets.assign(1, {});
-            for (uint32_t i = 0; i < light_count; ++i) plan.sets[0].push_back(i);
             plan.rects.assign(1, LightRect{0, 0, r.width, r.height, 0, {}});
             plan.lights_per_pixel_full = plan.lights_per_pixel_kept = double(light_count);
         }
-        const bool split = plan.rects.size() > 1;
-
-        vkDeviceWaitIdle(ctx->device); // buffers of the previous scene may still be in use
-        VkBufferUsageFlags vb = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-        std::vector<uint32_t> rect_indices; // split: each rectangle's triangles, one after another
-        std::vector<std::pair<uint32_t, uint32_t>> rect_ranges; // first index, count
-        if (r.shading == Shading::flat) {
-            vertices = vk::create_buffer_with(*ctx, fd.flat_vertices.data(),
-                                              fd.flat_vertices.size() * sizeof(gpu::FlatVertex), vb);
-            indices = vk::create_buffer_with(*ctx, fd.flat_indices.data(), fd.flat_indices.size() * sizeof(uint32_t),
-                                             VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-            rect_ranges.push_back({0, uint32_t(fd.flat_indices.size())});
-        } else {
-            vertices = vk::create_buffer_with(*ctx, fd.vertices.data(), fd.vertices.size() * sizeof(gpu::Vertex), vb);
-            if (split) {
-                for (const LightRect& rect : plan.rects) {
-                    uint32_t first = uint32_t(rect_indices.size());
-                    for (uint32_t tri : rect.triangles)
-                        rect_indices.insert(rect_indices.end(), &fd.indices[3 * size_t(tri)], &fd.indices[3 * size_t(tri)] + 3);
-                    rect_ranges.push_back({first, uint32_t(rect_indices.size()) - first});
-                }
-            } else {
-                rect_ranges.push_back({0, uint32_t(fd.indices.size())});
-            }
-            const std::vector<uint32_t>& idx = split ? rect_indices : fd.indices;
-            indices = vk::create_buffer_with(*ctx, idx.data(), idx.size() * sizeof(uint32_t),
-                                             VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+        if (!split || fd.draws(Shading::flat) || fd.draws(Shading::gouraud)) {
+            full_set = uint32_t(split ? plan.sets.size() : 0);
+            if (split) plan.sets.emplace_back();
+            for (uint32_t i = 0; i < light_count; ++i) plan.sets[full_set].push_back(i);
         }
+
+        // One index buffer: the flat triangles (into the flat vertex stream), then the Gouraud
+        // triangles, then the Phong ones, split per light rectangle when culling splits the image
+        // (both into the shared vertex stream).
+        vkDeviceWaitIdle(ctx->device); // buffers of the previous scene may still be in use
+        const VkBufferUsageFlags vb = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+        struct Range {
+            Shading shading;
+            uint32_t first, count, rect; // rect: index into plan.rects for Phong, else unused
+        };
+        std::vector<uint32_t> all_indices = fd.flat_indices;
+        std::vector<Range> ranges;
+        auto append = [&](Shading sh, const uint32_t* idx, size_t n, uint32_t rect) {
+            uint32_t first = uint32_t(all_indices.size());
+            all_indices.insert(all_indices.end(), idx, idx + n);
+            if (n > 0) ranges.push_back({sh, first, uint32_t(n), rect});
+        };
+        if (!fd.flat_indices.empty()) ranges.push_back({Shading::flat, 0, uint32_t(fd.flat_indices.size()), 0});
+        append(Shading::gouraud, fd.gouraud_indices.data(), fd.gouraud_indices.size(), 0);
+        if (split) {
+            for (uint32_t k = 0; k < plan.rects.size(); ++k) {
+                uint32_t first = uint32_t(all_indices.size());
+                for (uint32_t tri : plan.rects[k].triangles)
+                    all_indices.insert(all_indices.end(), &world.triangles[3 * size_t(tri)], &world.triangles[3 * size_t(tri)] + 3);
+                uint32_t n = uint32_t(all_indices.size()) - first;
+                if (n > 0) ranges.push_back({Shading::phong, first, n, k});
+            }
+        } else {
+            append(Shading::phong, fd.phong_indices.data(), fd.phong_indices.size(), 0);
+        }
+        flat_vertices.reset();
+        vertices.reset();
+        if (!fd.flat_vertices.empty())
+            flat_vertices = vk::create_buffer_with(*ctx, fd.flat_vertices.data(),
+                                                   fd.flat_vertices.size() * sizeof(gpu::FlatVertex), vb);
+        if (!fd.vertices.empty())
+            vertices = vk::create_buffer_with(*ctx, fd.vertices.data(), fd.vertices.size() * sizeof(gpu::Vertex), vb);
+        if (all_indices.empty()) all_indices.push_back(0); // keep a valid buffer for an empty scene
+        indices = vk::create_buffer_with(*ctx, all_indices.data(), all_indices.size() * sizeof(uint32_t),
+                                         VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 
         // Storage binding: every light. Uniform binding: each set's lights at an aligned offset,
         // read through a dynamic offset; its range is the largest set (at least one light, so
@@ -363,28 +386,39 @@ struct Renderer::Impl {
         }
         vkUpdateDescriptorSets(ctx->device, kBindings, w, 0, nullptr);
 
-        // A pipeline per light set's forms (sets with equal counts and forms share one).
+        // A pipeline per mode and light set's forms (sets with equal counts and forms share one).
         bool created = false;
-        std::vector<VkPipeline> set_pipelines;
-        for (size_t k = 0; k < packed_sets.size(); ++k) {
-            SceneForms forms =
-                split ? light_forms(packed_sets[k], count_kinds(punctual_sets[k]), fd.forms.tinted) : fd.forms;
-            key = make_variant_key(r, forms, t == Target::rgba32f, lights_in_uniform);
+        std::set<VkPipeline> used;
+        std::unordered_map<uint64_t, VkPipeline> by_set; // (set << 2 | shading) -> pipeline
+        auto pipeline_of = [&](Shading sh, uint32_t k) {
+            auto [it, fresh] = by_set.emplace(uint64_t(k) << 2 | uint64_t(sh), VK_NULL_HANDLE);
+            if (!fresh) return it->second;
+            SceneForms forms = split && k != full_set
+                                   ? light_forms(packed_sets[k], count_kinds(punctual_sets[k]), fd.forms.tinted)
+                                   : fd.forms;
+            key = make_variant_key(r, sh, forms, t == Target::rgba32f, lights_in_uniform);
             bool c = false;
-            set_pipelines.push_back(pipeline_for(key, &c));
+            it->second = pipeline_for(key, &c);
             created = created || c;
-        }
+            used.insert(it->second);
+            return it->second;
+        };
         draws.clear();
-        for (size_t k = 0; k < plan.rects.size(); ++k) {
-            const LightRect& rect = plan.rects[k];
+        for (const Range& range : ranges) {
             Draw d;
-            d.scissor = {{rect.x, rect.y}, {uint32_t(rect.width), uint32_t(rect.height)}};
-            d.pipeline = set_pipelines[rect.set];
-            d.light_offset = uint32_t(rect.set * set_stride);
-            d.first_index = rect_ranges[k].first;
-            d.index_count = rect_ranges[k].second;
-            if (d.index_count > 0) draws.push_back(d);
+            const bool phong_rect = range.shading == Shading::phong && split;
+            const LightRect& rect = plan.rects[phong_rect ? range.rect : 0];
+            const uint32_t k = phong_rect ? rect.set : full_set;
+            d.scissor = phong_rect ? VkRect2D{{rect.x, rect.y}, {uint32_t(rect.width), uint32_t(rect.height)}}
+                                   : VkRect2D{{0, 0}, {uint32_t(r.width), uint32_t(r.height)}};
+            d.pipeline = pipeline_of(range.shading, k);
+            d.flat_stream = range.shading == Shading::flat;
+            d.light_offset = uint32_t(k * set_stride);
+            d.first_index = range.first;
+            d.index_count = range.count;
+            draws.push_back(d);
         }
+        if (draws.empty()) key = make_variant_key(r, r.shading, fd.forms, t == Target::rgba32f, lights_in_uniform);
         ensure_targets({uint32_t(r.width), uint32_t(r.height)}, color_format(key), key.msaa4);
 
         frame = fd.frame;
@@ -397,7 +431,7 @@ struct Renderer::Impl {
         stats.lights = fd.forms.counts.total();
         stats.pipeline_created = created;
         stats.light_rects = uint32_t(plan.rects.size());
-        stats.pipelines_used = uint32_t(std::set<VkPipeline>(set_pipelines.begin(), set_pipelines.end()).size());
+        stats.pipelines_used = uint32_t(used.size());
         stats.lights_per_pixel = plan.lights_per_pixel_kept;
         return Ok{};
     }
@@ -446,13 +480,18 @@ struct Renderer::Impl {
         if (!draws.empty()) {
             vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(gpu::GlintFrame), &frame);
-            VkDeviceSize offset = 0;
-            vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.buffer, &offset);
             vkCmdBindIndexBuffer(cmd, indices.buffer, 0, VK_INDEX_TYPE_UINT32);
         }
         VkPipeline bound = VK_NULL_HANDLE;
+        VkBuffer bound_vertices = VK_NULL_HANDLE;
         for (const Draw& d : draws) {
             if (d.pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = d.pipeline);
+            VkBuffer vb = d.flat_stream ? flat_vertices.buffer : vertices.buffer;
+            if (vb != bound_vertices) {
+                VkDeviceSize offset = 0;
+                vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+                bound_vertices = vb;
+            }
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 1, &d.light_offset);
             vkCmdSetScissor(cmd, 0, 1, &d.scissor);
             vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, 0, 0);

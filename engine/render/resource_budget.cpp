@@ -17,17 +17,20 @@ FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool fl
     f.depth = pixels * 4 * samples;
     f.readback = pixels * bpp;
     const uint64_t vertex_bytes = data.vertices.size() * sizeof(gpu::Vertex) + data.flat_vertices.size() * sizeof(gpu::FlatVertex);
-    const uint64_t index_bytes = (data.indices.size() + data.flat_indices.size()) * sizeof(uint32_t);
+    const uint64_t index_bytes =
+        (data.flat_indices.size() + data.gouraud_indices.size() + data.phong_indices.size()) * sizeof(uint32_t);
     f.meshes = vertex_bytes + index_bytes;
     f.largest_buffer = std::max(vertex_bytes, index_bytes);
     f.other = data.lights.size() * sizeof(gpu::GlintLight) + data.materials.size() * sizeof(gpu::GlintMaterial);
     const uint64_t lights = std::max<uint64_t>(data.forms.counts.total(), 1);
+    // Per mode present: Phong at most every sample, Gouraud every vertex, flat one per triangle.
+    bool uses[3] = {false, false, false};
+    uses[int(r.shading)] = scene.objects.empty();
+    for (const Object& o : scene.objects) uses[int(shading_of(scene, o))] = true;
     uint64_t points = 0;
-    switch (r.shading) {
-    case Shading::phong: points = pixels * samples; break;
-    case Shading::gouraud: points = data.vertices.size(); break;
-    case Shading::flat: points = data.flat_indices.size() / 3; break; // at most one per triangle
-    }
+    if (uses[int(Shading::phong)]) points += pixels * samples;
+    if (uses[int(Shading::gouraud)]) points += data.vertices.size();
+    if (uses[int(Shading::flat)]) points += data.flat_indices.size() / 3;
     f.light_evaluations = points * lights;
     return f;
 }

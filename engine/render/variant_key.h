@@ -78,15 +78,16 @@ struct SceneForms {
 };
 
 // lights_in_uniform: the renderer decides, from the light count and the device's uniform limit.
-inline VariantKey make_variant_key(const RenderSettings& r, const SceneForms& forms, bool float_target,
-                                   bool lights_in_uniform) {
+// `shading`: the mode of the objects drawn (the scene's, or an object's own).
+inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, const SceneForms& forms,
+                                   bool float_target, bool lights_in_uniform) {
     VariantKey k;
-    k.shading = r.shading;
+    k.shading = shading;
     k.blinn = r.specular == SpecularModel::blinn;
     k.infinite_viewer = r.viewer == Viewer::infinite;
     k.two_sided = r.two_sided;
-    k.specular = r.shading == Shading::gouraud ? r.gouraud_specular : true;
-    k.clamp_vertex = r.shading == Shading::gouraud && r.clamp_vertex_colors;
+    k.specular = shading == Shading::gouraud ? r.gouraud_specular : true;
+    k.clamp_vertex = shading == Shading::gouraud && r.clamp_vertex_colors;
     k.float_target = float_target;
     k.srgb = !float_target && r.srgb;
     k.msaa4 = r.msaa == 4;

@@ -231,7 +231,7 @@ void apply_overrides(const RenderOverrides& o, Scene& scene) {
         r.width = o.width ? *o.width : std::max(1, int(std::lround(*o.height * aspect)));
         r.height = o.height ? *o.height : std::max(1, int(std::lround(*o.width / aspect)));
     }
-    if (o.shading) r.shading = *o.shading;
+    if (o.shading) set_scene_shading(scene, *o.shading);
     if (o.msaa) r.msaa = *o.msaa;
     if (o.area_samples) r.area_samples = *o.area_samples;
     if (o.specular) r.specular = *o.specular;

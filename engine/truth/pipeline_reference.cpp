@@ -19,18 +19,34 @@ PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh&
     const RenderSettings& r = scene.render;
     std::vector<PunctualLight> lights = punctual_lights(scene.lights, r.area_samples);
     ShadeContext ctx = shade_context(scene, lights);
+    // Gouraud objects may drop the specular term (gouraud_specular); the others keep it.
+    ShadeContext gouraud_ctx = ctx;
+    gouraud_ctx.options.specular = r.gouraud_specular;
+    ctx.options.specular = true;
+    // Each object's own shading, or the scene's.
+    std::vector<Shading> face_shading(w.face_count());
+    bool any[3] = {false, false, false};
+    for (size_t f = 0; f < w.face_count(); ++f) {
+        face_shading[f] = shading_of(scene, scene.objects[w.face_objects[f]]);
+        any[int(face_shading[f])] = true;
+    }
+    std::vector<uint8_t> gouraud_vertex(w.positions.size(), 0);
+    for (size_t t = 0; t < w.triangle_count(); ++t)
+        if (face_shading[w.triangle_faces[t]] == Shading::gouraud)
+            for (int k = 0; k < 3; ++k) gouraud_vertex[w.triangles[3 * t + k]] = 1;
 
     auto material_at = [&](uint32_t material, dvec3 tint) { return tinted(scene.materials[material], tint); };
 
     // Gouraud: per-vertex colours, front and back, computed once (as the vertex shader does).
     std::vector<dvec3> vertex_front, vertex_back;
-    if (r.shading == Shading::gouraud) {
+    if (any[int(Shading::gouraud)]) {
         vertex_front.resize(w.positions.size());
         vertex_back.resize(w.positions.size());
         for (size_t i = 0; i < w.positions.size(); ++i) {
+            if (!gouraud_vertex[i]) continue;
             Material m = material_at(w.materials[i], w.tints[i]);
-            vertex_front[i] = shade(ctx, m, w.positions[i], w.normals[i]);
-            vertex_back[i] = r.two_sided ? shade(ctx, m, w.positions[i], -w.normals[i]) : vertex_front[i];
+            vertex_front[i] = shade(gouraud_ctx, m, w.positions[i], w.normals[i]);
+            vertex_back[i] = r.two_sided ? shade(gouraud_ctx, m, w.positions[i], -w.normals[i]) : vertex_front[i];
             if (r.clamp_vertex_colors) {
                 vertex_front[i] = clamp01(vertex_front[i]);
                 vertex_back[i] = clamp01(vertex_back[i]);
@@ -39,12 +55,13 @@ PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh&
     }
     // Flat: one colour per triangle's polygon (per triangle for the provoking convention).
     std::vector<dvec3> flat_front, flat_back;
-    if (r.shading == Shading::flat) {
+    if (any[int(Shading::flat)]) {
         bool provoking = r.flat_convention == FlatConvention::provoking;
         flat_front.resize(w.triangle_count());
         flat_back.resize(w.triangle_count());
         for (size_t t = 0; t < w.triangle_count(); ++t) {
             uint32_t f = w.triangle_faces[t];
+            if (face_shading[f] != Shading::flat) continue;
             uint32_t pv = w.triangles[3 * t + 2];
             dvec3 tint = w.tints[pv];
             if (!provoking) {
@@ -75,9 +92,10 @@ PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh&
                 double b0 = 1.0 - h.b1 - h.b2;
                 dvec3 ng = glm::cross(w.positions[i1] - w.positions[i0], w.positions[i2] - w.positions[i0]);
                 bool back = glm::dot(ng, ray.direction) > 0.0;
-                if (r.shading == Shading::flat) {
+                const Shading mode = face_shading[w.triangle_faces[t]];
+                if (mode == Shading::flat) {
                     c = (r.two_sided && back) ? flat_back[t] : flat_front[t];
-                } else if (r.shading == Shading::gouraud) {
+                } else if (mode == Shading::gouraud) {
                     const auto& vc = (r.two_sided && back) ? vertex_back : vertex_front;
                     c = b0 * vc[i0] + h.b1 * vc[i1] + h.b2 * vc[i2];
                 } else {

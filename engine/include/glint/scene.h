@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -149,6 +150,9 @@ struct Object {
     uint32_t material = 0;
     NormalMode normals = NormalMode::automatic;
     double crease_deg = 0; // with `average`: faces meeting at more than this do not share normals; 0 = off
+    // Per-object shading ("model no more than a scene needs": a flat floor under a Phong
+    // sphere). Unset: the scene's render.shading. One frame draws each mode's pipeline.
+    std::optional<Shading> shading;
 };
 
 struct Scene {
@@ -160,5 +164,16 @@ struct Scene {
     std::vector<Object> objects;
     std::vector<Light> lights;
 };
+
+// One shading for the whole scene, overriding the objects' own (what CLI flags and overrides do).
+inline void set_scene_shading(Scene& scene, Shading shading) {
+    scene.render.shading = shading;
+    for (Object& o : scene.objects) o.shading.reset();
+}
+
+// The shading an object is drawn with: its own, or the scene's.
+inline Shading shading_of(const Scene& scene, const Object& object) {
+    return object.shading.value_or(scene.render.shading);
+}
 
 } // namespace glint

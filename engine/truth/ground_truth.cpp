@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 namespace glint {
@@ -78,69 +79,151 @@ dvec3 integrate(const AreaSource& a, const Material& m, dvec3 P, dvec3 N, dvec3 
 
 } // namespace
 
-GroundTruth render_ground_truth(const Scene& scene, const TruthOptions& opt) {
-    auto t0 = std::chrono::steady_clock::now();
-    const RenderSettings& r = scene.render;
-    std::vector<Light> punctual_only;
+struct TruthSampler::State {
+    const Scene* scene = nullptr;
+    TruthOptions opt;
+    std::vector<PunctualLight> lights;
     std::vector<AreaSource> areas;
+    std::vector<size_t> area_lights; // index in scene.lights of each of `areas`
+    ShadeContext ctx;
+    std::unique_ptr<ExactScene> exact;
+    std::atomic<size_t> unconverged{0}, integrals{0};
+    std::atomic<int> highest{0};
+};
+
+TruthSampler::TruthSampler(const Scene& scene, const TruthOptions& opt) : s_(std::make_unique<State>()) {
+    s_->scene = &scene;
+    s_->opt = opt;
+    std::vector<Light> punctual_only;
     for (const Light& l : scene.lights) {
         if (l.type != LightType::area) {
             punctual_only.push_back(l);
             continue;
         }
+        s_->area_lights.push_back(size_t(&l - scene.lights.data()));
         Light one = l;
         one.samples_u = one.samples_v = 1;
         one.pattern = SamplePattern::grid;
         std::vector<PunctualLight> p = punctual_lights({one});
-        areas.push_back({p.at(0), l.area_shape, l.center, l.u, l.v});
+        s_->areas.push_back({p.at(0), l.area_shape, l.center, l.u, l.v});
     }
-    std::vector<PunctualLight> lights = punctual_lights(punctual_only);
+    s_->lights = punctual_lights(punctual_only);
     for (int n = 8; n <= std::max(opt.max_order_1d, opt.max_order_2d); n *= 2) (void)gauss_legendre(n);
-
     // The truth evaluates the full model (with specular) whatever the shading mode under test.
-    ShadeContext ctx = shade_context(scene, lights);
-    ctx.options.specular = true;
+    s_->ctx = shade_context(scene, s_->lights);
+    s_->ctx.options.specular = true;
+    s_->exact = std::make_unique<ExactScene>(scene, opt.teapot_tessellation);
+}
 
-    ExactScene exact(scene, opt.teapot_tessellation);
+TruthSampler::~TruthSampler() = default;
+
+SurfaceHit TruthSampler::hit(const Ray& ray) const { return s_->exact->intersect(ray); }
+
+// The shading normal and material at a hit, as the truth uses them.
+static void surface_of(const Scene& scene, const Ray& ray, const SurfaceHit& h, dvec3* n, Material* m) {
+    bool back = glm::dot(h.geometric, ray.direction) > 0;
+    *n = h.normal;
+    if (scene.render.two_sided && back) *n = -*n;
+    *m = tinted(scene.materials[h.material], h.tint);
+}
+
+dvec3 TruthSampler::area_integral(size_t k, const Ray& ray, const SurfaceHit& h) const {
+    dvec3 n;
+    Material m;
+    surface_of(*s_->scene, ray, h, &n, &m);
+    const ShadeContext& ctx = s_->ctx;
+    dvec3 V = view_vector(h.position, n, ctx.eye, ctx.view_dir, ctx.infinite_viewer);
+    int order = 0;
+    dvec3 c = integrate(s_->areas.at(k), m, h.position, n, V, ctx.options, s_->opt, s_->unconverged, &order);
+    s_->integrals.fetch_add(1, std::memory_order_relaxed);
+    int seen = s_->highest.load();
+    while (order > seen && !s_->highest.compare_exchange_weak(seen, order)) {}
+    return c;
+}
+
+size_t TruthSampler::area_count() const { return s_->areas.size(); }
+size_t TruthSampler::area_light(size_t k) const { return s_->area_lights.at(k); }
+
+dvec3 TruthSampler::colour(const Ray& ray, uint32_t* object) const {
+    const Scene& scene = *s_->scene;
+    SurfaceHit h = s_->exact->intersect(ray);
+    *object = UINT32_MAX;
+    if (!h.hit()) return scene.render.background;
+    dvec3 n;
+    Material m;
+    surface_of(scene, ray, h, &n, &m);
+    dvec3 c = shade(s_->ctx, m, h.position, n);
+    for (size_t k = 0; k < s_->areas.size(); ++k) c += area_integral(k, ray, h);
+    *object = h.object;
+    return c;
+}
+
+dvec3 TruthSampler::pixel(int x, int y, int coverage_samples, uint32_t* object) const {
+    const RenderSettings& r = s_->scene->render;
+    if (coverage_samples <= 1)
+        return glm::clamp(colour(pixel_ray(s_->scene->camera, r.width, r.height, x + 0.5, y + 0.5), object), dvec3(0.0),
+                          dvec3(1.0));
+    // Stratified sub-pixel rays; each clamped as a display shows it, then averaged: the pixel's
+    // colour weighted by what covers how much of it.
+    const int k = coverage_samples;
+    dvec3 sum(0.0);
+    uint32_t centre = UINT32_MAX;
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) {
+            uint32_t o = UINT32_MAX;
+            dvec3 c = colour(pixel_ray(s_->scene->camera, r.width, r.height, x + (i + 0.5) / k, y + (j + 0.5) / k), &o);
+            sum += glm::clamp(c, dvec3(0.0), dvec3(1.0));
+            if (2 * i + 1 == k && 2 * j + 1 == k) centre = o;
+            if (centre == UINT32_MAX && o != UINT32_MAX) centre = o;
+        }
+    *object = centre;
+    return sum / double(k * k);
+}
+
+size_t TruthSampler::unconverged() const { return s_->unconverged.load(); }
+size_t TruthSampler::integrals() const { return s_->integrals.load(); }
+int TruthSampler::highest_order() const { return s_->highest.load(); }
+
+GroundTruth render_ground_truth(const Scene& scene, const TruthOptions& opt) {
+    auto t0 = std::chrono::steady_clock::now();
+    const RenderSettings& r = scene.render;
+    TruthSampler sampler(scene, opt);
     GroundTruth out;
     out.image = ImageF(r.width, r.height);
     out.object.assign(size_t(r.width) * r.height, UINT32_MAX);
-    std::atomic<size_t> unconverged{0}, integrals{0}, covered{0};
-    std::atomic<int> highest{0};
+    auto put = [&](int x, int y, dvec3 c) {
+        float* px = out.image.at(x, y);
+        px[0] = float(c.x);
+        px[1] = float(c.y);
+        px[2] = float(c.z);
+        px[3] = 1.0f;
+    };
     parallel_rows(r.height, opt.threads, [&](int y) {
-        int row_order = 0;
         for (int x = 0; x < r.width; ++x) {
-            Ray ray = pixel_ray(scene.camera, r.width, r.height, x + 0.5, y + 0.5);
-            SurfaceHit h = exact.intersect(ray);
-            dvec3 c = r.background;
-            if (h.hit()) {
-                bool back = glm::dot(h.geometric, ray.direction) > 0;
-                dvec3 n = h.normal;
-                if (r.two_sided && back) n = -n;
-                Material m = tinted(scene.materials[h.material], h.tint);
-                c = shade(ctx, m, h.position, n);
-                dvec3 V = view_vector(h.position, n, ctx.eye, ctx.view_dir, ctx.infinite_viewer);
-                for (const AreaSource& a : areas) {
-                    c += integrate(a, m, h.position, n, V, ctx.options, opt, unconverged, &row_order);
-                    integrals.fetch_add(1, std::memory_order_relaxed);
-                }
-                out.object[size_t(y) * r.width + x] = h.object;
-                covered.fetch_add(1, std::memory_order_relaxed);
-            }
-            c = glm::clamp(c, dvec3(0.0), dvec3(1.0));
-            float* px = out.image.at(x, y);
-            px[0] = float(c.x);
-            px[1] = float(c.y);
-            px[2] = float(c.z);
-            px[3] = 1.0f;
+            uint32_t o = UINT32_MAX;
+            put(x, y, sampler.pixel(x, y, 1, &o));
+            out.object[size_t(y) * r.width + x] = o;
         }
-        int seen = highest.load();
-        while (row_order > seen && !highest.compare_exchange_weak(seen, row_order)) {}
     });
-    out.stats.unconverged = unconverged.load();
-    out.stats.integrals = integrals.load();
-    out.stats.covered_pixels = covered.load();
-    out.stats.highest_order = highest.load();
+    // Pixel coverage at silhouettes: where a pixel's 3x3 neighbourhood holds more than one object
+    // or the background, the pixel is supersampled (object ids stay the centre ray's).
+    if (opt.coverage_samples > 1) {
+        std::vector<uint8_t> edges = silhouette_mask(out.object, r.width, r.height);
+        out.coverage_pixels = size_t(std::count(edges.begin(), edges.end(), uint8_t(1)));
+        parallel_rows(r.height, opt.threads, [&](int y) {
+            for (int x = 0; x < r.width; ++x) {
+                if (!edges[size_t(y) * r.width + x]) continue;
+                uint32_t o = UINT32_MAX;
+                put(x, y, sampler.pixel(x, y, opt.coverage_samples, &o));
+            }
+        });
+    }
+    out.coverage_samples = std::max(opt.coverage_samples, 1);
+    out.stats.covered_pixels =
+        size_t(std::count_if(out.object.begin(), out.object.end(), [](uint32_t o) { return o != UINT32_MAX; }));
+    out.stats.unconverged = sampler.unconverged();
+    out.stats.integrals = sampler.integrals();
+    out.stats.highest_order = sampler.highest_order();
     out.stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }

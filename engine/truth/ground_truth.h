@@ -12,6 +12,11 @@
 #include <glint/image.h>
 #include <glint/scene.h>
 
+#include "scene/camera.h"
+#include "truth/exact_surfaces.h"
+
+#include <memory>
+
 #include <vector>
 
 namespace glint {
@@ -22,6 +27,10 @@ struct TruthOptions {
     int max_order_2d = 256;    // rect and disk lights (per axis)
     int threads = 0;           // 0: all cores
     int teapot_tessellation = 64;
+    // > 1: pixels on a silhouette (silhouette_mask) are supersampled with k x k stratified rays,
+    // so the truth holds each edge pixel's coverage-weighted colour ("image" tolerance scope).
+    // 1: one ray through each pixel centre.
+    int coverage_samples = 1;
 };
 
 struct TruthStats {
@@ -36,6 +45,34 @@ struct GroundTruth {
     ImageF image;                 // clamped to [0,1], alpha 1
     std::vector<uint32_t> object; // per pixel: object index, UINT32_MAX for background
     TruthStats stats;
+    int coverage_samples = 1;     // per axis at silhouettes (TruthOptions::coverage_samples)
+    size_t coverage_pixels = 0;   // pixels supersampled
+};
+
+// The truth of single rays and pixels, for estimators that need it at a few pixels only
+// (accuracy/error_model.h). Thread-safe once constructed; keeps a reference to `scene`.
+class TruthSampler {
+public:
+    TruthSampler(const Scene& scene, const TruthOptions& options = {});
+    ~TruthSampler();
+    // Unclamped colour along a ray; *object is the object hit or UINT32_MAX (background).
+    dvec3 colour(const Ray& ray, uint32_t* object) const;
+    // The exact surface a ray hits, and the integrated contribution there of the k-th area light
+    // (area_light(k) is its index in scene.lights), unclamped.
+    SurfaceHit hit(const Ray& ray) const;
+    dvec3 area_integral(size_t k, const Ray& ray, const SurfaceHit& hit) const;
+    size_t area_count() const;
+    size_t area_light(size_t k) const;
+    // Pixel (x, y) as render_ground_truth gives it: clamped, through the centre, or averaged over
+    // k x k stratified rays when coverage_samples = k > 1; *object is the centre ray's object.
+    dvec3 pixel(int x, int y, int coverage_samples, uint32_t* object) const;
+    size_t unconverged() const;
+    size_t integrals() const;
+    int highest_order() const;
+
+private:
+    struct State;
+    std::unique_ptr<State> s_;
 };
 
 GroundTruth render_ground_truth(const Scene& scene, const TruthOptions& options = {});

@@ -5,6 +5,7 @@ find_package(glslang REQUIRED)          # glslangValidator compiles shaders at b
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(OpenEXR 3 REQUIRED)      # libopenexr-dev: EXR output and input (io/exr_io)
 find_package(TinyGLTF REQUIRED)         # shared library on Debian
 find_package(tinyobjloader REQUIRED)
 find_package(Threads REQUIRED)

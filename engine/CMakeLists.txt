@@ -23,11 +23,14 @@ target_include_directories(glint
   PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(glint
   PUBLIC glm::glm Vulkan::Vulkan
-  PRIVATE glint_shaders nlohmann_json::nlohmann_json PNG::PNG TinyGLTF::TinyGLTF
+  PRIVATE glint_shaders nlohmann_json::nlohmann_json PNG::PNG OpenEXR::OpenEXR OpenEXR::OpenEXRCore TinyGLTF::TinyGLTF
           tinyobjloader::tinyobjloader Threads::Threads)
 target_compile_definitions(glint PUBLIC GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE
                            GLINT_VERSION="${PROJECT_VERSION}")
 glint_warnings(glint)
+# Only provenance.cpp sees the commit, so a new commit recompiles one file.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/provenance.cpp PROPERTIES
+                            COMPILE_DEFINITIONS GLINT_GIT_COMMIT="${GLINT_GIT_COMMIT}")
 
 file(GLOB GLINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(glint_cli ${GLINT_CLI_SOURCES})

@@ -11,7 +11,7 @@ target_link_libraries(glint_fuzz_targets PUBLIC glint)
 glint_warnings(glint_fuzz_targets)
 
 if(GLINT_FUZZ)
-  foreach(target scene_json gltf glb obj png pfm gallery args suite)
+  foreach(target scene_json gltf glb obj png pfm exr gallery args suite)
     add_executable(fuzz_${target} fuzz_main.cpp)
     target_compile_definitions(fuzz_${target} PRIVATE GLINT_FUZZ_TARGET=${target})
     target_link_libraries(fuzz_${target} PRIVATE glint_fuzz_targets)

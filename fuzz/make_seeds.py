@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the seed corpora under fuzz/corpus/<target>/ from the repository's own files (scenes,
 test models, goldens) and a few generated variants (GLB containers of the embedded glTF tests,
-PNG colour types and bit depths, PFM byte orders). The files are committed; run this again after
+PNG colour types and bit depths, PFM byte orders, small EXR files). The files are committed; run this again after
 adding sources: python3 fuzz/make_seeds.py. Python 3 standard library only. Licences: the glTF
 sources are listed in tests/data/README.md; everything else is glint's own."""
 import base64
@@ -14,6 +14,42 @@ import zlib
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "fuzz", "corpus")
+
+
+def exr(w, h, channels=(("A", 1), ("B", 1), ("G", 1), ("R", 1)), window=None, extra=b"", version=2,
+        skip=(), value=lambda x, y, c: (x + 2 * y + c) / 8.0):
+    """A single-part scanline OpenEXR file, uncompressed (one line per chunk), as the file layout
+    specification describes it. `channels` are (name, pixel type: 0 uint, 1 half, 2 float), in
+    alphabetical order as the format requires; `skip` leaves attributes out by name."""
+    def attr(name, typ, data):
+        if name in skip:
+            return b""
+        return name + b"\0" + typ + b"\0" + struct.pack("<i", len(data)) + data
+    chl = b"".join(n.encode() + b"\0" + struct.pack("<iB3xii", t, 0, 1, 1) for n, t in channels) + b"\0"
+    x0, y0, x1, y1 = window or (0, 0, w - 1, h - 1)
+    header = (b"\x76\x2f\x31\x01" + struct.pack("<I", version) + attr(b"channels", b"chlist", chl) +
+              attr(b"compression", b"compression", b"\0") +
+              attr(b"dataWindow", b"box2i", struct.pack("<4i", x0, y0, x1, y1)) +
+              attr(b"displayWindow", b"box2i", struct.pack("<4i", 0, 0, w - 1, h - 1)) +
+              attr(b"lineOrder", b"lineOrder", b"\0") + attr(b"pixelAspectRatio", b"float", struct.pack("<f", 1)) +
+              attr(b"screenWindowCenter", b"v2f", struct.pack("<2f", 0, 0)) +
+              attr(b"screenWindowWidth", b"float", struct.pack("<f", 1)) + extra + b"\0")
+    lines = h if window is None else 0
+    chunks = []
+    for y in range(lines):
+        data = b""
+        for c, (n, t) in enumerate(channels):
+            fmt = {0: "<I", 1: "<e", 2: "<f"}[t]
+            for x in range(w):
+                v = value(x, y, c)
+                data += struct.pack(fmt, int(v) if t == 0 else v)
+        chunks.append(struct.pack("<ii", y0 + y, len(data)) + data)
+    offset = len(header) + 8 * lines
+    table = b""
+    for c in chunks:
+        table += struct.pack("<Q", offset)
+        offset += len(c)
+    return header + table + b"".join(chunks)
 
 
 def put(target, name, data):
@@ -87,6 +123,14 @@ put("png", "gray_trns.png", png(8, 8, 0, 8, chunk(b"tRNS", b"\x00\x05")))
 put("pfm", "rgb_le.pfm", b"PF\n2 2\n-1.0\n" + struct.pack("<12f", *[i / 12 for i in range(12)]))
 put("pfm", "rgb_be.pfm", b"PF\n2 2\n1.0\n" + struct.pack(">12f", *[i / 12 for i in range(12)]))
 put("pfm", "gray.pfm", b"Pf\n3 1\n-1.0\n" + struct.pack("<3f", 0.0, 0.5, 1.0))
+
+# EXR: half and float, RGBA, RGB and grey, a string attribute (what glint's own writer adds),
+# an offset data window.
+put("exr", "rgba_half.exr", exr(4, 3))
+put("exr", "rgba_float.exr", exr(3, 2, channels=(("A", 2), ("B", 2), ("G", 2), ("R", 2))))
+put("exr", "rgb_half.exr", exr(2, 2, channels=(("B", 1), ("G", 1), ("R", 1))))
+put("exr", "grey.exr", exr(5, 1, channels=(("Y", 2),)))
+put("exr", "text.exr", exr(2, 2, extra=b"glint.commit\0string\0" + struct.pack("<i", 3) + b"abc"))
 
 # Galleries: the shipped one, and small ones that name s.json (fuzz/targets/gallery.cpp).
 put("gallery", "gallery.json", read("scenes/gallery.json"))

@@ -22,6 +22,7 @@ int glb(const uint8_t* data, size_t size);        // load_model on a .glb
 int obj(const uint8_t* data, size_t size);        // load_model on a .obj; "\n#MTL\n" starts m.mtl
 int png(const uint8_t* data, size_t size);        // read_image_header + read_image (as glint diff)
 int pfm(const uint8_t* data, size_t size);        // the same for a .pfm
+int exr(const uint8_t* data, size_t size);        // the same for a .exr (OpenEXRCore)
 int gallery(const uint8_t* data, size_t size);    // load_gallery_spec + load_gallery_scene
 int args(const uint8_t* data, size_t size);       // the CLI's parse_args; NUL separates arguments
 int suite(const uint8_t* data, size_t size);      // glint check's load_suite + the cases' scenes
@@ -33,7 +34,7 @@ struct NamedTarget {
 inline constexpr NamedTarget kTargets[] = {
     {"scene_json", scene_json}, {"gltf", gltf}, {"glb", glb},         {"obj", obj},
     {"png", png},               {"pfm", pfm},   {"gallery", gallery}, {"args", args},
-    {"suite", suite},
+    {"suite", suite},           {"exr", exr},
 };
 
 } // namespace glint::fuzz

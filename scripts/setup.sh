@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
-  glslang-dev glslang-tools libglm-dev nlohmann-json3-dev libpng-dev libstb-dev
+  glslang-dev glslang-tools libglm-dev nlohmann-json3-dev libpng-dev libopenexr-dev libstb-dev
   libtinygltf-dev libtinyobjloader-dev libgtest-dev libbenchmark-dev libosmesa6-dev
 )
 missing=()

@@ -2,7 +2,7 @@ file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(glint_tests ${GLINT_TEST_SOURCES})
 target_include_directories(glint_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(glint_tests PRIVATE glint glint_shaders glint_fuzz_targets GTest::gtest GTest::gtest_main
-                      nlohmann_json::nlohmann_json PNG::PNG)
+                      nlohmann_json::nlohmann_json PNG::PNG OpenEXR::OpenEXR)
 target_compile_definitions(glint_tests PRIVATE
   GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}"

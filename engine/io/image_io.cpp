@@ -1,4 +1,4 @@
-// PNG and PFM files, and the atomic file write every writer goes through.
+// PNG and PFM files (EXR in exr_io.cpp), and the dispatch by extension and signature.
 //
 // Reading treats the file as untrusted: it is read into memory under a size limit, dimensions are
 // checked against fixed limits before any pixel buffer is allocated, and libpng's errors are
@@ -9,6 +9,7 @@
 
 #include "io/image_io.h"
 
+#include "io/exr_io.h"
 #include "io/output_file.h"
 
 #include <png.h>
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <cstring>
 #include <new>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,8 +50,11 @@ constexpr uint64_t max_file_bytes = uint64_t(1) << 30;
 // unlimited in Debian's build.
 constexpr uint64_t max_chunk_bytes = uint64_t(16) << 20;
 
-// How much of a file read_image_header reads: a PNG signature and IHDR, or a PFM header.
+// How much of a file read_image_header reads: a PNG signature and IHDR, or a PFM header. An EXR
+// header lists every attribute before the pixels (a preview image among them), so for EXR it
+// reads up to max_exr_header_bytes.
 constexpr size_t max_header_bytes = 4096;
+constexpr size_t max_exr_header_bytes = size_t(1) << 20;
 
 std::string errno_text(int err) { return std::strerror(err); }
 
@@ -317,9 +322,25 @@ Result<ImageF> read_png(const std::filesystem::path& path, const std::vector<uin
     return image;
 }
 
-// Encodes into ctx.encoded. RGBA8, no interlace, no tIME or text chunks: the same image and level
-// give the same bytes on every run.
-bool encode_png_into(PngContext& ctx, const Image8& image, int level) {
+// Whether a PNG text value can go in a tEXt chunk (Latin-1; glint keeps it to printable ASCII)
+// or needs iTXt (UTF-8).
+bool plain_ascii(const std::string& s) {
+    return std::all_of(s.begin(), s.end(), [](char c) { return c == '\n' || (c >= 0x20 && c < 0x7f); });
+}
+
+// PNG's keyword rule: 1-79 printable Latin-1 characters, no leading, trailing or double spaces
+// (glint keeps keys to ASCII).
+bool valid_png_keyword(const std::string& k) {
+    if (k.empty() || k.size() > 79 || k.front() == ' ' || k.back() == ' ' || k.find("  ") != std::string::npos)
+        return false;
+    return std::all_of(k.begin(), k.end(), [](char c) { return c >= 0x20 && c < 0x7f; });
+}
+
+// Encodes into ctx.encoded. RGBA at 8 or 16 bits (`rows`: big-endian for 16, as PNG stores it),
+// no interlace, no tIME chunk; `text` as tEXt/iTXt chunks (uncompressed) before the image data.
+// The same pixels, text and level give the same bytes on every run.
+bool encode_png_into(PngContext& ctx, int width, int height, int depth, const uint8_t* rows,
+                     const std::vector<ImageText>& text, int level) {
     ctx.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ctx, png_error_fn, png_warning_fn);
     if (ctx.png)
         ctx.info = png_create_info_struct(ctx.png);
@@ -327,19 +348,34 @@ bool encode_png_into(PngContext& ctx, const Image8& image, int level) {
         std::snprintf(ctx.message, sizeof ctx.message, "cannot create PNG writer");
         return false;
     }
+    // png_text points into `text`, which outlives the write; built before setjmp.
+    std::vector<png_text> chunks(text.size());
+    for (size_t i = 0; i < text.size(); ++i) {
+        chunks[i].compression = plain_ascii(text[i].value) ? PNG_TEXT_COMPRESSION_NONE : PNG_ITXT_COMPRESSION_NONE;
+        chunks[i].key = const_cast<png_charp>(text[i].key.c_str());
+        chunks[i].text = const_cast<png_charp>(text[i].value.c_str());
+        chunks[i].text_length = text[i].value.size();
+        chunks[i].itxt_length = 0;
+        chunks[i].lang = nullptr;
+        chunks[i].lang_key = nullptr;
+    }
     png_structp png = ctx.png;
     png_infop info = ctx.info;
+    png_textp chunk_data = chunks.data();
+    const int chunk_count = int(chunks.size());
     if (setjmp(png_jmpbuf(png)))
         return false;
     png_set_write_fn(png, &ctx, png_write_fn, png_flush_fn);
     png_set_compression_level(png, level);
-    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8,
+    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), depth,
                  PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
+    if (chunk_count > 0)
+        png_set_text(png, info, chunk_data, chunk_count);
     png_write_info(png, info);
-    const size_t stride = size_t(image.width) * 4;
-    for (int y = 0; y < image.height; ++y) // top row first, as PNG stores it
-        png_write_row(png, image.rgba.data() + size_t(y) * stride);
+    const size_t stride = size_t(width) * 4 * size_t(depth / 8);
+    for (int y = 0; y < height; ++y) // top row first, as PNG stores it
+        png_write_row(png, rows + size_t(y) * stride);
     png_write_end(png, nullptr);
     return true;
 }
@@ -484,15 +520,30 @@ std::string lowercase(std::string s) {
 
 } // namespace
 
-Result<std::vector<uint8_t>> encode_png(const Image8& image, int compression_level) {
-    if (Status s = check_image_buffer(image.width, image.height, image.rgba.size()); !s)
-        return s.error();
+Status check_image_dimensions(const std::filesystem::path& path, uint64_t width, uint64_t height) {
+    return check_dimensions(path, width, height);
+}
+
+namespace {
+
+Status check_text(const std::vector<ImageText>& text) {
+    for (const ImageText& t : text)
+        if (!valid_png_keyword(t.key))
+            return input_error("image text key '" + t.key + "' is not 1-79 printable ASCII characters without "
+                               "leading, trailing or double spaces");
+    return Ok{};
+}
+
+Result<std::vector<uint8_t>> encode_png_pixels(int width, int height, int depth, const uint8_t* rows,
+                                               int compression_level, const std::vector<ImageText>& text) {
     if (compression_level < 0 || compression_level > 9)
         return input_error("PNG compression level must be in [0, 9], got " + std::to_string(compression_level));
+    if (Status s = check_text(text); !s)
+        return s.error();
     PngContext ctx;
     bool ok = false;
     try {
-        ok = encode_png_into(ctx, image, compression_level);
+        ok = encode_png_into(ctx, width, height, depth, rows, text, compression_level);
     } catch (const std::bad_alloc&) {
         png_destroy_write_struct(&ctx.png, &ctx.info);
         return runtime_error("out of memory while encoding PNG");
@@ -503,8 +554,58 @@ Result<std::vector<uint8_t>> encode_png(const Image8& image, int compression_lev
     return std::move(ctx.encoded);
 }
 
-Status write_png(const std::filesystem::path& path, const Image8& image, int compression_level) {
-    Result<std::vector<uint8_t>> encoded = encode_png(image, compression_level);
+// 16-bit RGBA, big-endian: round(clamp(v, 0, 1) * 65535), sRGB-encoded first when asked (alpha
+// stays linear). NaN stores 0.
+std::vector<uint8_t> to_rgba16_be(const ImageF& image, bool srgb) {
+    std::vector<uint8_t> out(image.rgba.size() * 2);
+    for (size_t i = 0; i < image.rgba.size(); ++i) {
+        float v = image.rgba[i];
+        if (srgb && i % 4 != 3)
+            v = srgb_encode(std::clamp(v, 0.0f, 1.0f));
+        v = v > 0.0f ? std::min(v, 1.0f) : 0.0f; // also maps NaN to 0
+        const auto q = uint16_t(std::lround(double(v) * 65535.0));
+        out[2 * i] = uint8_t(q >> 8);
+        out[2 * i + 1] = uint8_t(q);
+    }
+    return out;
+}
+
+// tEXt and uncompressed iTXt chunks, in file order (zTXt and compressed iTXt are skipped: glint
+// does not write them and need not inflate untrusted text to print provenance).
+std::vector<ImageText> png_text_chunks(const std::vector<uint8_t>& b) {
+    std::vector<ImageText> text;
+    for (size_t pos = 8; pos + 12 <= b.size();) {
+        const size_t length = size_t(b[pos]) << 24 | size_t(b[pos + 1]) << 16 | size_t(b[pos + 2]) << 8 | b[pos + 3];
+        const std::string type(reinterpret_cast<const char*>(&b[pos + 4]), 4);
+        if (type == "IEND" || length > b.size() - pos - 12)
+            break;
+        const std::string data(reinterpret_cast<const char*>(&b[pos + 8]), length);
+        const size_t nul = data.find('\0');
+        if (type == "tEXt" && nul != std::string::npos) {
+            text.push_back({data.substr(0, nul), data.substr(nul + 1)});
+        } else if (type == "iTXt" && nul != std::string::npos && nul + 2 < data.size() && data[nul + 1] == 0) {
+            // keyword NUL, compression flag 0, method, language NUL, translated keyword NUL, text
+            const size_t lang_end = data.find('\0', nul + 3);
+            const size_t key_end = lang_end == std::string::npos ? lang_end : data.find('\0', lang_end + 1);
+            if (key_end != std::string::npos)
+                text.push_back({data.substr(0, nul), data.substr(key_end + 1)});
+        }
+        pos += 12 + length;
+    }
+    return text;
+}
+
+} // namespace
+
+Result<std::vector<uint8_t>> encode_png(const Image8& image, int compression_level, const std::vector<ImageText>& text) {
+    if (Status s = check_image_buffer(image.width, image.height, image.rgba.size()); !s)
+        return s.error();
+    return encode_png_pixels(image.width, image.height, 8, image.rgba.data(), compression_level, text);
+}
+
+Status write_png(const std::filesystem::path& path, const Image8& image, int compression_level,
+                 const std::vector<ImageText>& text) {
+    Result<std::vector<uint8_t>> encoded = encode_png(image, compression_level, text);
     if (!encoded)
         return Error{encoded.error().kind, "cannot write " + path.string() + ": " + encoded.error().message};
     return write_file_atomic(path, encoded->data(), encoded->size());
@@ -530,14 +631,75 @@ Status write_pfm(const std::filesystem::path& path, const ImageF& image) {
     return write_file_atomic(path, bytes.data(), bytes.size());
 }
 
-Status write_image(const std::filesystem::path& path, const ImageF& image, bool srgb) {
+Result<ImageFormat> image_format_for(const std::filesystem::path& path) {
     const std::string ext = lowercase(path.extension().string());
     if (ext == ".png")
-        return write_png(path, to_image8(image, srgb));
+        return ImageFormat::png;
+    if (ext == ".exr")
+        return ImageFormat::exr;
     if (ext == ".pfm")
-        return write_pfm(path, image); // PFM holds linear floats: `srgb` does not apply
-    return input_error("cannot write " + path.string() + ": unsupported image extension '" +
-                       path.extension().string() + "' (supported: .png, .pfm)");
+        return ImageFormat::pfm;
+    return input_error(path.string() + ": unsupported image extension '" + path.extension().string() +
+                       "' (supported: .png, .exr, .pfm)");
+}
+
+ImageF unpremultiply(const ImageF& image) {
+    ImageF out = image;
+    for (size_t i = 0; i + 3 < out.rgba.size(); i += 4) {
+        const float a = out.rgba[i + 3];
+        if (a == 1.0f)
+            continue;
+        for (size_t c = 0; c < 3; ++c)
+            out.rgba[i + c] = a > 0.0f ? out.rgba[i + c] / a : 0.0f;
+    }
+    return out;
+}
+
+Result<std::vector<uint8_t>> encode_image(ImageFormat format, const ImageF& input, const ImageWriteOptions& options) {
+    if (Status s = check_image_buffer(input.width, input.height, input.rgba.size()); !s)
+        return s.error();
+    std::optional<ImageF> straight;
+    if (options.premultiplied && format == ImageFormat::png)
+        straight = unpremultiply(input);
+    const ImageF& image = straight ? *straight : input;
+    switch (format) {
+    case ImageFormat::png: {
+        if (options.png_depth == 8) {
+            const Image8 image8 = to_image8(image, options.srgb);
+            return encode_png_pixels(image.width, image.height, 8, image8.rgba.data(), options.png_compression,
+                                     options.text);
+        }
+        if (options.png_depth != 16)
+            return input_error("PNG depth must be 8 or 16, got " + std::to_string(options.png_depth));
+        const std::vector<uint8_t> rows = to_rgba16_be(image, options.srgb);
+        return encode_png_pixels(image.width, image.height, 16, rows.data(), options.png_compression, options.text);
+    }
+    case ImageFormat::exr:
+        if (Status s = check_text(options.text); !s)
+            return s.error();
+        return encode_exr(image, options.exr_type, options.text);
+    case ImageFormat::pfm:
+        break;
+    }
+    return input_error("PFM is written by write_pfm");
+}
+
+Status write_image(const std::filesystem::path& path, const ImageF& image, const ImageWriteOptions& options) {
+    Result<ImageFormat> format = image_format_for(path);
+    if (!format)
+        return input_error("cannot write " + format.error().message);
+    if (*format == ImageFormat::pfm)
+        return write_pfm(path, image); // PFM holds linear floats: `srgb` and text do not apply
+    Result<std::vector<uint8_t>> encoded = encode_image(*format, image, options);
+    if (!encoded)
+        return Error{encoded.error().kind, "cannot write " + path.string() + ": " + encoded.error().message};
+    return write_file_atomic(path, encoded->data(), encoded->size());
+}
+
+Status write_image(const std::filesystem::path& path, const ImageF& image, bool srgb) {
+    ImageWriteOptions options;
+    options.srgb = srgb;
+    return write_image(path, image, options);
 }
 
 Result<ImageHeader> read_image_header(const std::filesystem::path& path) {
@@ -562,7 +724,15 @@ Result<ImageHeader> read_image_header(const std::filesystem::path& path) {
             return h.error();
         return ImageHeader{int(h->width), int(h->height)};
     }
-    return input_error(path.string() + ": unsupported image format (expected a PNG or PFM file)");
+    if (is_exr(b.data(), b.size())) {
+        if (b.size() < max_header_bytes)
+            return parse_exr_header(path, b); // the whole file
+        Result<std::vector<uint8_t>> longer = read_file_limited(path, max_exr_header_bytes);
+        if (!longer)
+            return longer.error();
+        return parse_exr_header(path, *longer);
+    }
+    return input_error(path.string() + ": unsupported image format (expected a PNG, EXR or PFM file)");
 }
 
 Result<ImageF> read_image(const std::filesystem::path& path) {
@@ -590,7 +760,26 @@ Result<ImageF> read_image(const std::filesystem::path& path) {
     }
     if (b.size() >= 2 && b[0] == 'P' && (b[1] == 'F' || b[1] == 'f'))
         return read_pfm(path, b);
-    return input_error(path.string() + ": unsupported image format (expected a PNG or PFM file)");
+    if (is_exr(b.data(), b.size()))
+        return decode_exr(path, b);
+    return input_error(path.string() + ": unsupported image format (expected a PNG, EXR or PFM file)");
+}
+
+Result<std::vector<ImageText>> read_image_text(const std::filesystem::path& path) {
+    if (Result<ImageHeader> h = read_image_header(path); !h)
+        return h.error();
+    Result<std::vector<uint8_t>> bytes = read_file_limited(path);
+    if (!bytes)
+        return bytes.error();
+    const std::vector<uint8_t>& b = *bytes;
+    if (b.size() >= 8 && png_sig_cmp(b.data(), 0, 8) == 0) {
+        if (Status s = check_png_chunks(path, b); !s)
+            return s.error();
+        return png_text_chunks(b);
+    }
+    if (is_exr(b.data(), b.size()))
+        return read_exr_text(path, b);
+    return std::vector<ImageText>{}; // PFM
 }
 
 } // namespace glint

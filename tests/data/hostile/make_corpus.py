@@ -22,6 +22,7 @@ RENDER = "render {file} -o {out}.png"
 GALLERY = "gallery {file} --out {out}.png"
 DIFF_PNG = "diff {file} {dir}/png/ok16.png"
 DIFF_PFM = "diff {file} {dir}/pfm/ok4.pfm"
+DIFF_EXR = "diff {file} {dir}/exr/ok4.exr"
 
 
 def put(rel, data, cmd, code, fragment):
@@ -493,6 +494,71 @@ pf("header_padding.pfm", b"PF" + b" " * 5000 + b"4 4\n-1.0\n" + bytes(192), "inv
 # F3 for PFM: a header that declares 16384 x 8192 against a 4x4 image: sizes differ from the
 # headers, before the (short) data is even looked at.
 put(F + "large_declared.pfm", b"PF\n16384 8192\n-1.0\n" + bytes(12), DIFF_PFM, 3, "sizes differ")
+
+# ---- EXR, as glint diff reads it ----------------------------------------------------------------
+
+
+def exr(w, h, channels=(("A", 1), ("B", 1), ("G", 1), ("R", 1)), window=None, extra=b"", version=2,
+        skip=(), value=lambda x, y, c: (x + 2 * y + c) / 8.0):
+    """A single-part scanline OpenEXR file, uncompressed (one line per chunk), as the file layout
+    specification describes it. `channels` are (name, pixel type: 0 uint, 1 half, 2 float), in
+    alphabetical order as the format requires; `skip` leaves attributes out by name."""
+    def attr(name, typ, data):
+        if name in skip:
+            return b""
+        return name + b"\0" + typ + b"\0" + struct.pack("<i", len(data)) + data
+    chl = b"".join(n.encode() + b"\0" + struct.pack("<iB3xii", t, 0, 1, 1) for n, t in channels) + b"\0"
+    x0, y0, x1, y1 = window or (0, 0, w - 1, h - 1)
+    header = (b"\x76\x2f\x31\x01" + struct.pack("<I", version) + attr(b"channels", b"chlist", chl) +
+              attr(b"compression", b"compression", b"\0") +
+              attr(b"dataWindow", b"box2i", struct.pack("<4i", x0, y0, x1, y1)) +
+              attr(b"displayWindow", b"box2i", struct.pack("<4i", 0, 0, w - 1, h - 1)) +
+              attr(b"lineOrder", b"lineOrder", b"\0") + attr(b"pixelAspectRatio", b"float", struct.pack("<f", 1)) +
+              attr(b"screenWindowCenter", b"v2f", struct.pack("<2f", 0, 0)) +
+              attr(b"screenWindowWidth", b"float", struct.pack("<f", 1)) + extra + b"\0")
+    lines = h if window is None else 0
+    chunks = []
+    for y in range(lines):
+        data = b""
+        for c, (n, t) in enumerate(channels):
+            fmt = {0: "<I", 1: "<e", 2: "<f"}[t]
+            for x in range(w):
+                v = value(x, y, c)
+                data += struct.pack(fmt, int(v) if t == 0 else v)
+        chunks.append(struct.pack("<ii", y0 + y, len(data)) + data)
+    offset = len(header) + 8 * lines
+    table = b""
+    for c in chunks:
+        table += struct.pack("<Q", offset)
+        offset += len(c)
+    return header + table + b"".join(chunks)
+
+
+E = "exr/"
+put(E + "ok4.exr", exr(4, 4), None, 0, "")
+
+
+def ex(name, data, fragment, code=4):
+    put(E + name, data, DIFF_EXR, code, fragment)
+
+
+good_exr = exr(4, 4)
+ex("truncated_pixels.exr", good_exr[:-40], "invalid EXR file")
+ex("truncated_header.exr", good_exr[:60], "invalid EXR header")
+ex("magic_only.exr", good_exr[:4], "invalid EXR header")
+ex("huge_data_window.exr", exr(4, 4, window=(0, 0, 99999, 99999)), "too large")
+ex("window_overflow.exr", exr(4, 4, window=(-2 ** 31, 0, 2 ** 31 - 1, 0)), "too large")
+ex("window_inverted.exr", exr(4, 4, window=(3, 0, 0, 3)), "zero width")
+ex("no_data_window.exr", exr(4, 4, skip=(b"dataWindow",)), "no dataWindow")
+ex("attribute_size_huge.exr", good_exr[:8] + b"channels\0chlist\0" + struct.pack("<i", 0x7FFFFFFF) + good_exr[40:],
+   "past the end of the header")
+ex("version_3.exr", exr(4, 4, version=3), "version 3")
+ex("offsets_past_end.exr", good_exr[:good_exr.index(struct.pack("<ii", 0, 32))] + b"\xff" * 8, "invalid EXR file")
+ex("no_colour_channel.exr", exr(4, 4, channels=(("Z", 2),)), "no R, G, B or Y channel")
+ex("uint_channel.exr", exr(4, 4, channels=(("R", 0),)), "uint")
+# F3 for EXR: a legal header declaring 16384 x 8192 with no pixels, against a 4x4 image: the sizes
+# differ by the headers, so diff answers 3 without decoding.
+put(E + "large_declared.exr", exr(16384, 8192, window=(0, 0, 16383, 8191)), DIFF_EXR, 3, "sizes differ")
 
 # ---- the table -----------------------------------------------------------------------------------
 

@@ -19,6 +19,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GlintWarnings)
 include(GlintSanitizers)
 include(GlintDependencies)
+include(GlintGitCommit)
 include(GlintShaders)
 
 add_subdirectory(shaders)

@@ -7,6 +7,7 @@
 #include "cli/diff_flags.h"
 
 #include "io/image_io.h"
+#include "io/provenance.h"
 #include "report/heatmap.h"
 
 #include <glint/compare.h>
@@ -115,7 +116,7 @@ std::set<std::string> list_images(const fs::path& root) {
         if (!it->is_regular_file(ec)) continue;
         std::string ext = it->path().extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-        if (ext == ".png" || ext == ".pfm") names.insert(fs::relative(it->path(), root, ec).generic_string());
+        if (ext == ".png" || ext == ".exr" || ext == ".pfm") names.insert(fs::relative(it->path(), root, ec).generic_string());
     }
     return names;
 }
@@ -155,6 +156,22 @@ void print_metrics(const Metrics& m) {
     if (m.nonfinite_pixels)
         std::printf("  NaN/Inf mismatches %llu, first at (%d, %d)\n", (unsigned long long)m.nonfinite_pixels,
                     m.nonfinite_x, m.nonfinite_y);
+}
+
+// On a mismatch: what made each image, from the text glint writes into PNG and EXR files
+// (io/provenance.h), so a failing golden says which commit, device and options produced it.
+void print_provenance(const fs::path& expected, const fs::path& actual) {
+    for (const auto& [label, path] : {std::pair{"expected", expected}, std::pair{"actual", actual}}) {
+        Result<std::vector<ImageText>> text = read_image_text(path);
+        bool any = false;
+        if (text)
+            for (const ImageText& t : *text)
+                if (is_provenance_key(t.key)) {
+                    std::printf("  %s %s: %s\n", label, t.key.c_str(), t.value.c_str());
+                    any = true;
+                }
+        if (!any) std::printf("  %s: no provenance recorded in %s\n", label, path.string().c_str());
+    }
 }
 
 Status write_text(const fs::path& path, const std::string& text) {
@@ -241,7 +258,8 @@ int run_diff(const std::vector<std::string>& argv_in) {
     const Args& args = *parsed;
     if (args.help) {
         std::fputs(format_help("glint diff EXPECTED ACTUAL [options]",
-                               "Compares ACTUAL against EXPECTED (PNG 8/16-bit grey/RGB/RGBA, or PFM) on the 0-1 scale,\n"
+                               "Compares ACTUAL against EXPECTED (PNG 8/16-bit grey/RGB/RGBA, EXR half/float, or PFM) on the\n"
+                               "0-1 scale, "
                                "or every image in two folders by relative name. A pixel fails when any channel differs\n"
                                "by more than --fail; the comparison fails when more pixels fail than --fail-percent and\n"
                                "--allow-failures allow, or any exceeds --hard-fail. A NaN/Inf that differs always fails.\n"
@@ -314,6 +332,8 @@ int run_diff(const std::vector<std::string>& argv_in) {
             if (!c.reason.empty()) std::fprintf(f, "%s %s", c.metrics ? ";" : ":", c.reason.c_str());
             std::fprintf(f, "\n");
             if (o.metric && c.metrics) print_metrics(*c.metrics);
+            if (c.code == DiffCode::fail || c.code == DiffCode::mismatch)
+                print_provenance(folder_mode ? a / c.name : a, folder_mode ? b / c.name : b);
         }
         if (folder_mode)
             std::printf("%zu comparison(s): %zu passed, %zu warned, %zu failed\n", results.size(), passed, warned,

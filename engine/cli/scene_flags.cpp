@@ -1,8 +1,15 @@
 #include "cli/scene_flags.h"
 
 #include "io/scene_file.h"
+#include "io/sha256.h"
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
 
 namespace glint::cli {
 
@@ -115,12 +122,64 @@ Status check_scene_flags(const Args& args) {
     return apply_flags(args, scratch);
 }
 
-Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet) {
+namespace {
+
+// The most a scene read from standard input may hold (a scene file's own limit, scene_json.cpp).
+constexpr size_t max_stdin_bytes = size_t(64) << 20;
+
+Result<std::string> read_stdin() {
+    std::string text;
+    char buffer[1 << 16];
+    while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+        text.append(buffer, size_t(std::cin.gcount()));
+        if (text.size() > max_stdin_bytes)
+            return input_error("<stdin>: the scene is more than " + std::to_string(max_stdin_bytes) + " bytes");
+    }
+    if (std::cin.bad()) return runtime_error("<stdin>: cannot read the scene");
+    return text;
+}
+
+Status check_scene_extension(const std::filesystem::path& path) {
+    std::string e = path.extension().string();
+    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (e == ".json" || e == ".gltf" || e == ".glb" || e == ".obj") return Ok{};
+    return input_error(path.string() + ": unknown file type " + (e.empty() ? "(no extension)" : e) +
+                       " (expected .json, .gltf, .glb, .obj)");
+}
+
+// The digest of a file's bytes; empty when it cannot be read (the loader has read it already,
+// so this only misses a file that changed in between).
+std::string file_sha256(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "";
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    const std::string s = bytes.str();
+    return sha256_hex(s.data(), s.size());
+}
+
+} // namespace
+
+Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet, std::string* sha256) {
     LoadOptions load;
     if (Status s = set_enum<Compat>(args, "--compat", load.compat, {{"gl", Compat::gl}, {"none", Compat::none}}); !s)
         return s.error();
     std::vector<std::string> warnings;
-    auto scene = load_scene_file(path, load, &warnings);
+    Result<Scene> scene = input_error("");
+    if (path == "-") {
+        auto text = read_stdin();
+        if (!text) return text.error();
+        load.model_loader = [](const std::filesystem::path& resolved, const std::string&, const ModelOptions& o) {
+            return load_model(resolved, o);
+        };
+        std::error_code ec;
+        scene = parse_scene(*text, "<stdin>", std::filesystem::current_path(ec), load);
+        if (sha256) *sha256 = sha256_hex(text->data(), text->size());
+    } else {
+        if (Status s = check_scene_extension(path); !s) return s.error();
+        scene = load_scene_file(path, load, &warnings);
+        if (scene && sha256) *sha256 = file_sha256(path);
+    }
     if (!scene) return scene;
     if (!quiet)
         for (const std::string& w : warnings) std::fprintf(stderr, "glint: %s: warning: %s\n", path.c_str(), w.c_str());

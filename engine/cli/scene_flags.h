@@ -17,9 +17,13 @@ const std::vector<OptionSpec>& scene_flag_specs();
 // from a bad scene file (exit 65), so commands call this before loading.
 Status check_scene_flags(const Args& args);
 
-// Loads SCENE (a .json scene or a .gltf/.glb/.obj model), prints a model's warnings to stderr
-// unless `quiet`, and applies the flags.
-Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet);
+// Loads SCENE (a .json scene or a .gltf/.glb/.obj model; "-" reads a .json scene from standard
+// input, whose model paths resolve from the working folder), prints a model's warnings to stderr
+// unless `quiet`, and applies the flags. Any other extension is an input error naming it
+// ("unknown file type .stl (expected .json, .gltf, .glb, .obj)"), not a JSON parse error.
+// `sha256` (may be null) receives the digest of the scene file's bytes, for provenance.
+Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet,
+                                    std::string* sha256 = nullptr);
 
 // `a` followed by `b`.
 std::vector<OptionSpec> concat(std::vector<OptionSpec> a, const std::vector<OptionSpec>& b);

@@ -388,7 +388,11 @@ struct Renderer::Impl {
         ensure_targets({uint32_t(r.width), uint32_t(r.height)}, color_format(key), key.msaa4);
 
         frame = fd.frame;
-        background = {{float(r.background.x), float(r.background.y), float(r.background.z), 1.0f}};
+        // The shaders write alpha 1, so a transparent clear leaves alpha 0 where nothing was drawn
+        // (fractions at MSAA edges, with colour premultiplied by them).
+        background = r.transparent_background
+                         ? VkClearColorValue{{0.0f, 0.0f, 0.0f, 0.0f}}
+                         : VkClearColorValue{{float(r.background.x), float(r.background.y), float(r.background.z), 1.0f}};
         target = t;
         prepared = true;
         stats = {};

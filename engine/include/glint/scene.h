@@ -39,6 +39,7 @@ struct RenderSettings {
     int width = 512;
     int height = 512;
     dvec3 background{0, 0, 0};
+    bool transparent_background = false; // clear to (0,0,0,0) instead of (background, 1)
     Shading shading = Shading::phong;
     SpecularModel specular = SpecularModel::phong;
     Viewer viewer = Viewer::local;

@@ -36,6 +36,7 @@ std::string escape(const std::string& s) {
 
 std::string tick_text(double v) {
     char b[32];
+    if (std::abs(v) < 1e-12) v = 0; // a tick computed as -0 or 1e-17
     if (v != 0 && (std::abs(v) < 0.01 || std::abs(v) >= 10000)) std::snprintf(b, sizeof b, "%.0e", v);
     else std::snprintf(b, sizeof b, "%g", v);
     return b;
@@ -82,6 +83,15 @@ Layout layout(const Chart& c) {
     return l;
 }
 
+// One series' points in x order (join_series).
+std::vector<const ChartPoint*> series_points(const Chart& c, int series) {
+    std::vector<const ChartPoint*> f;
+    for (const ChartPoint& p : c.points)
+        if (p.series == series) f.push_back(&p);
+    std::stable_sort(f.begin(), f.end(), [](const ChartPoint* a, const ChartPoint* b) { return a->x < b->x; });
+    return f;
+}
+
 std::vector<const ChartPoint*> front(const Chart& c) {
     std::vector<const ChartPoint*> f;
     for (const ChartPoint& p : c.points)
@@ -123,13 +133,23 @@ std::string chart_svg(const Chart& c) {
         for (const ChartPoint* p : f) s << l.px(p->x) << "," << l.py(p->y) << " ";
         s << "\"/>\n";
     }
+    if (c.join_series)
+        for (size_t i = 0; i < c.series.size(); ++i) {
+            auto pts = series_points(c, int(i));
+            if (pts.size() < 2) continue;
+            s << "<polyline fill=\"none\" stroke=\"" << hex(kPalette[i % 7]) << "\" stroke-width=\"1.5\" points=\"";
+            for (const ChartPoint* p : pts) s << l.px(p->x) << "," << l.py(p->y) << " ";
+            s << "\"/>\n";
+        }
     for (const ChartPoint& p : c.points) {
         std::string col = hex(kPalette[p.series % 7]);
-        s << "<circle cx=\"" << l.px(p.x) << "\" cy=\"" << l.py(p.y) << "\" r=\"" << (p.highlight ? 6 : 4) << "\" fill=\""
+        double r = p.highlight ? 6 : c.join_series ? 2 : 4;
+        s << "<circle cx=\"" << l.px(p.x) << "\" cy=\"" << l.py(p.y) << "\" r=\"" << r << "\" fill=\""
           << col << "\"" << (p.highlight ? " stroke=\"#222\" stroke-width=\"1.5\"" : "") << "><title>" << escape(p.label)
           << "</title></circle>\n";
-        s << "<text x=\"" << l.px(p.x) + 7 << "\" y=\"" << l.py(p.y) - 5 << "\" font-size=\"9\" fill=\"#333\">"
-          << escape(p.label) << "</text>\n";
+        if (!p.label.empty())
+            s << "<text x=\"" << l.px(p.x) + 7 << "\" y=\"" << l.py(p.y) - 5 << "\" font-size=\"9\" fill=\"#333\">"
+              << escape(p.label) << "</text>\n";
     }
     double lx = W - l.right + 14, ly = l.top + 10;
     for (size_t i = 0; i < c.series.size(); ++i, ly += 20) {
@@ -173,9 +193,16 @@ Image8 chart_png(const Chart& c) {
     auto f = front(c);
     for (size_t i = 1; i < f.size(); ++i)
         canvas::line(img, l.px(f[i - 1]->x), l.py(f[i - 1]->y), l.px(f[i]->x), l.py(f[i]->y), {34, 34, 34}, 2);
+    if (c.join_series)
+        for (size_t i = 0; i < c.series.size(); ++i) {
+            auto pts = series_points(c, int(i));
+            for (size_t j = 1; j < pts.size(); ++j)
+                canvas::line(img, l.px(pts[j - 1]->x), l.py(pts[j - 1]->y), l.px(pts[j]->x), l.py(pts[j]->y),
+                             kPalette[i % 7], 2);
+        }
     for (const ChartPoint& p : c.points) {
         if (p.highlight) canvas::disc(img, l.px(p.x), l.py(p.y), 7, {34, 34, 34});
-        canvas::disc(img, l.px(p.x), l.py(p.y), p.highlight ? 5 : 4, kPalette[p.series % 7]);
+        canvas::disc(img, l.px(p.x), l.py(p.y), p.highlight ? 5 : c.join_series ? 2 : 4, kPalette[p.series % 7]);
         canvas::text(img, int(l.px(p.x)) + 7, int(l.py(p.y)) - 10, p.label, {90, 90, 90});
     }
     int lx = c.width - int(l.right) + 14, ly = int(l.top) + 10;

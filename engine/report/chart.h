@@ -1,5 +1,6 @@
 // Scatter charts (SVG and PNG from one layout): points in series, optional log axes, labelled
-// points, and a highlighted subset joined by a line (the Pareto front of a sweep).
+// points, and a highlighted subset joined by a line (the Pareto front of a sweep). With
+// join_series, each series' points are joined in x order (a per-frame line chart: glint motion).
 #pragma once
 
 #include <glint/image.h>
@@ -21,7 +22,8 @@ struct Chart {
     bool log_x = true, log_y = true;
     std::vector<std::string> series; // legend names; colours from the Okabe-Ito palette
     std::vector<ChartPoint> points;
-    std::string highlight_name = "Pareto front";
+    std::string highlight_name = "Pareto front"; // legend entry for the highlight line; empty: none
+    bool join_series = false; // join each series' points in x order, small dots
     int width = 900, height = 600;
 };
 

@@ -26,6 +26,7 @@ int run_diff(const std::vector<std::string>& args);
 int run_truth(const std::vector<std::string>& args);
 int run_gallery(const std::vector<std::string>& args);
 int run_sweep(const std::vector<std::string>& args);
+int run_motion(const std::vector<std::string>& args);
 int run_check(const std::vector<std::string>& args);
 
 // Print "glint: <message>" and return the exit code: report() by the error's kind (input: 65 bad

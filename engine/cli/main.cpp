@@ -17,6 +17,7 @@ const char* kUsage =
     "  render SCENE -o OUT.png   render a scene file to PNG (and/or --float OUT.pfm)\n"
     "  truth SCENE -o OUT.png    the ground truth: exact surfaces, area lights integrated (CPU)\n"
     "  sweep SCENE --out DIR     speed vs accuracy over shading x tessellation x area samples\n"
+    "  motion SCENE --out DIR    a light or object moving: per-frame stability of each method vs the truth\n"
     "  gallery [GALLERY.json]    the lecture's figures as one labelled contact sheet\n"
     "  diff EXPECTED ACTUAL      compare images or folders of images\n"
     "  check SUITE.json          a golden-image suite in one process: JSON/JUnit/HTML, shards, merge\n"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
     if (command == "truth") return glint::cli::run_truth(rest);
     if (command == "gallery") return glint::cli::run_gallery(rest);
     if (command == "sweep") return glint::cli::run_sweep(rest);
+    if (command == "motion") return glint::cli::run_motion(rest);
     if (command == "check") return glint::cli::run_check(rest);
     std::fprintf(stderr, "glint: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return glint::cli::error_exit_code(glint::DiffCode::usage);

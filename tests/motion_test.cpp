@@ -84,6 +84,8 @@ TEST(StabilityMetrics, FlashCountsOnlyJumpsBeyondTheTruthsOwn) {
     EXPECT_NEAR(m.frames()[2].flash, 0.3 * 255, 1e-3);
     EXPECT_NEAR(m.frames()[3].flash, 0.3 * 255, 1e-3);
     EXPECT_NEAR(m.frames()[1].flash, 0, 1e-9);
+    EXPECT_NEAR(m.frames()[2].flash_area, 100.0 * 9 / (kSize * kSize), 1e-9); // the 3x3 square
+    EXPECT_NEAR(m.summary().peak_swing, 0.3 * 255, 1e-3);
     EXPECT_NEAR(m.summary().flicker_max, 0.3 * 255, 1e-3);
     // A method that stays still while the truth changes is not flashing.
     StabilityMeter still(kNoBackground);
@@ -179,10 +181,10 @@ std::vector<StabilitySummary> study(const Scene& scene, const MotionPath& path, 
     if (!result.ok()) return out;
     for (const StabilityMeter& m : result->meters) out.push_back(m.summary());
     for (size_t i = 0; i < out.size(); ++i)
-        std::printf("  %-8s L%-3d flicker rms %6.2f max %6.2f  pos rms %6.2f  step rms %6.2f  edge %5.2f  crawl %5.2f"
-                    "  flash max %6.2f\n",
+        std::printf("  %-8s L%-3d flicker rms %6.2f max %6.2f swing %6.2f  pos rms %6.2f  step rms %6.2f  edge %5.2f"
+                    "  crawl %5.2f  flash max %6.2f\n",
                     shading_name(o.configs[i].shading), o.configs[i].tessellation, out[i].flicker_rms,
-                    out[i].flicker_max, out[i].position_rms, out[i].step_rms, out[i].edge_offset_mean, out[i].crawl_rms,
+                    out[i].flicker_max, out[i].peak_swing, out[i].position_rms, out[i].step_rms, out[i].edge_offset_mean, out[i].crawl_rms,
                     out[i].flash_max);
     return out;
 }
@@ -192,7 +194,9 @@ std::vector<StabilitySummary> study(const Scene& scene, const MotionPath& path, 
 // highlight ~0.2 units across, ~180/255 above the diffuse level (the truth's peak is ~247/255).
 // Level 16 spaces vertices 0.5 apart: Gouraud's peak is the brightest vertex, and it rises by
 // most of the 180 when the highlight reaches a vertex and falls back between vertices, within a
-// frame or two: pops of > 50/255 and an RMS flicker > 20/255; its highlight sits at a vertex, up to
+// frame or two: pops of > 50/255 and an RMS flicker > 20/255, and a swing of its peak against the
+// truth's of > 100/255 (some frame puts no vertex in the lobe, some one near its centre, though not
+// at it with 16 frames); its highlight sits at a vertex, up to
 // half a spacing (~9 px) from the truth's, > 2 px RMS. Level 64 spaces them 0.125 apart, under the
 // highlight's width: the lobe is sampled, and flicker and position error at least halve. Phong
 // interpolates the plane's one normal and evaluates the model per pixel as the truth does: it
@@ -205,6 +209,8 @@ TEST(MotionLecture, GouraudHighlightFlickersAndSwimsAtLevel16AndSettlesAt64While
     const StabilitySummary &g16 = s[0], &p16 = s[1], &g64 = s[2], &p64 = s[3];
     EXPECT_GT(g16.flicker_max, 50.0);
     EXPECT_GT(g16.flicker_rms, 20.0);
+    EXPECT_GT(g16.peak_swing, 100.0);
+    EXPECT_LT(g64.peak_swing, 0.5 * g16.peak_swing);
     EXPECT_GT(g16.position_rms, 2.0);
     EXPECT_LT(g64.flicker_rms, 0.5 * g16.flicker_rms);
     EXPECT_LT(g64.position_rms, 0.5 * g16.position_rms);

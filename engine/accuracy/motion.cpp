@@ -91,7 +91,9 @@ std::string describe_motion(const Scene& scene, const MotionPath& path) {
         return "light " + n + " (" + light_type_name(l.type) + ")" + what + " from " + vec_text(path.from) + " to " +
                vec_text(path.to) + " in " + std::to_string(path.frames) + " frames";
     }
-    std::string name = scene.objects[path.index].name.empty() ? "" : " '" + scene.objects[path.index].name + "'";
+    // The loader names an unnamed object after its place ("objects[0]"); that adds nothing here.
+    const std::string& own = scene.objects[path.index].name;
+    std::string name = own.empty() || own == "objects[" + n + "]" ? "" : " '" + own + "'";
     std::string d = "object " + n + name;
     if (path.from != path.to) d += " moved from " + vec_text(path.from) + " to " + vec_text(path.to);
     if (path.spin_deg != 0) {

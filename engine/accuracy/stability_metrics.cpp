@@ -129,15 +129,19 @@ const StabilityFrame& StabilityMeter::add(const ImageF& method, const TruthFrame
             fr.step_error = std::hypot((fr.x - prev.x) - (fr.truth_x - prev.truth_x),
                                        (fr.y - prev.y) - (fr.truth_y - prev.truth_y));
         double flash = 0;
-        size_t swept_m = 0, swept_t = 0;
+        size_t swept_m = 0, swept_t = 0, pair = 0, flashing = 0;
         for (size_t i = 0; i < n; ++i) {
             if (!domain[i] || !prev_domain_[i]) continue;
             double dm = double(Y[i]) - double(prev_method_[i]), dt = double(truth.luminance[i]) - double(prev_truth_[i]);
-            flash = std::max(flash, std::abs(dm) - std::abs(dt));
+            double excess = std::abs(dm) - std::abs(dt);
+            flash = std::max(flash, excess);
+            ++pair;
+            flashing += excess > 8.0 / 255.0;
             swept_m += lit_m[i] != prev_lit_method_[i];
             swept_t += lit_t[i] != prev_lit_truth_[i];
         }
         fr.flash = flash * 255.0;
+        fr.flash_area = pair ? 100.0 * double(flashing) / double(pair) : 0.0;
         if (has_edge && prev_has_edge_ && method_lit && prev_method_lit_) fr.edge_crawl = (double(swept_m) - double(swept_t)) / edge_length;
     }
     prev_method_ = std::move(Y);
@@ -155,9 +159,13 @@ StabilitySummary StabilityMeter::summary() const {
     StabilitySummary s;
     s.frames = int(frames_.size());
     std::vector<double> flicker, position, step, offset, crawl, flash;
-    double err = 0;
+    double err = 0, lo = 0, hi = 0, area = 0;
     for (const StabilityFrame& f : frames_) {
         err += f.mean_error;
+        double d = f.peak - f.truth_peak;
+        lo = &f == &frames_.front() ? d : std::min(lo, d);
+        hi = &f == &frames_.front() ? d : std::max(hi, d);
+        if (!std::isnan(f.flash_area)) area += f.flash_area;
         if (!std::isnan(f.flicker)) flicker.push_back(f.flicker);
         if (!std::isnan(f.position_error)) position.push_back(f.position_error);
         if (!std::isnan(f.step_error)) step.push_back(f.step_error);
@@ -173,6 +181,8 @@ StabilitySummary StabilityMeter::summary() const {
     s.edge_offset_max = max_abs(offset);
     s.crawl_rms = rms(crawl), s.crawl_max = max_abs(crawl);
     s.flash_rms = rms(flash), s.flash_max = max_abs(flash);
+    s.flash_area = flash.empty() ? 0.0 : area / double(flash.size());
+    s.peak_swing = hi - lo;
     s.highlight_frames = int(position.size());
     s.edge_frames = int(offset.size());
     return s;

@@ -12,7 +12,8 @@
 //   colour (a polygon silhouette lies inside the exact one). Pair metrics use D(k-1) and D(k).
 // - Peak P(k) = max Y over D(k); median M(k); minimum m(k).
 // - Flicker (peak highlight intensity): f(k) = (P_m(k) - P_m(k-1)) - (P_t(k) - P_t(k-1)), k >= 1.
-//   Reported: RMS over k, and the largest |f| ("pop").
+//   Reported: RMS over k, and the largest |f| ("pop"); and the swing, max - min over k of
+//   P_m(k) - P_t(k), how far the peak wanders relative to the truth's whatever the frame rate.
 // - Highlight position: the centroid of the pixels of D(k) weighted by max(0, Y - (P + M)/2), each
 //   image with its own P and M (the brightest part of what the method shows), in pixels, pixel
 //   centres at x + 0.5. An image has a highlight when P - M >= 2/255. Position error
@@ -31,7 +32,9 @@
 //   |Y_m(p,k) - Y_m(p,k-1)| - |Y_t(p,k) - Y_t(p,k-1)|), the largest single-frame jump of any pixel
 //   beyond the truth's own jump there. Only the excess counts: a method that stays still where the
 //   truth changes (a missed highlight) is not flashing, and the other metrics measure it.
-//   Reported: max and RMS over k.
+//   Reported: max and RMS over k, and the flashing area: the mean over k of the share (%) of
+//   D(k-1) and D(k) whose excess jump is over 8/255 (a small pop of many pixels and a large pop of
+//   a few read apart).
 // - Mean error: mean |Y_m - Y_t| over D(k), averaged over frames (context for the above).
 #pragma once
 
@@ -69,17 +72,20 @@ struct StabilityFrame {
     double edge_offset = kNoValue;          // px
     double edge_crawl = kNoValue;           // px per frame, signed
     double flash = kNoValue;                // 1/255
+    double flash_area = kNoValue;           // % of the pair's domain
     double mean_error = 0;                  // 1/255
 };
 
 struct StabilitySummary {
     int frames = 0;
     double flicker_rms = 0, flicker_max = 0;      // 1/255
+    double peak_swing = 0;                        // 1/255
     double position_rms = 0, position_max = 0;    // px
     double step_rms = 0, step_max = 0;            // px
     double edge_offset_mean = 0, edge_offset_max = 0; // px
     double crawl_rms = 0, crawl_max = 0;          // px per frame
     double flash_rms = 0, flash_max = 0;          // 1/255
+    double flash_area = 0;                        // %
     double mean_error = 0;                        // 1/255
     int highlight_frames = 0;                     // frames with a position error
     int edge_frames = 0;                          // frames with an edge offset

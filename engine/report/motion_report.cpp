@@ -47,14 +47,14 @@ std::string motion_config_name(const Configuration& config) {
 std::string motion_csv(const MotionStudy& study) {
     std::ostringstream s;
     s << "config,shading,level,frame,peak_255,truth_peak_255,flicker_255,x,y,truth_x,truth_y,position_error_px,"
-         "step_error_px,edge_offset_px,edge_crawl_px,flash_255,mean_error_255\n";
+         "step_error_px,edge_offset_px,edge_crawl_px,flash_255,flash_area_pct,mean_error_255\n";
     for (size_t i = 0; i < study.configs.size(); ++i)
         for (const StabilityFrame& f : study.meters[i].frames())
             s << motion_config_name(study.configs[i]) << "," << shading_name(study.configs[i].shading) << ","
               << study.configs[i].tessellation << "," << f.frame << "," << num(f.peak) << "," << num(f.truth_peak) << ","
               << num(f.flicker) << "," << num(f.x) << "," << num(f.y) << "," << num(f.truth_x) << "," << num(f.truth_y)
               << "," << num(f.position_error) << "," << num(f.step_error) << "," << num(f.edge_offset) << ","
-              << num(f.edge_crawl) << "," << num(f.flash) << "," << num(f.mean_error) << "\n";
+              << num(f.edge_crawl) << "," << num(f.flash) << "," << num(f.flash_area) << "," << num(f.mean_error) << "\n";
     return s.str();
 }
 
@@ -71,12 +71,12 @@ std::string motion_json(const MotionStudy& study, const std::string& description
         s << "    {\"name\": \"" << motion_config_name(study.configs[i]) << "\", \"shading\": \""
           << shading_name(study.configs[i].shading) << "\", \"level\": " << study.configs[i].tessellation
           << ", \"summary\": {\"flicker_rms_255\": " << num(m.flicker_rms) << ", \"flicker_max_255\": " << num(m.flicker_max)
-          << ", \"position_rms_px\": " << num(m.position_rms) << ", \"position_max_px\": " << num(m.position_max)
+          << ", \"peak_swing_255\": " << num(m.peak_swing) << ", \"position_rms_px\": " << num(m.position_rms) << ", \"position_max_px\": " << num(m.position_max)
           << ", \"step_rms_px\": " << num(m.step_rms) << ", \"step_max_px\": " << num(m.step_max)
           << ", \"edge_offset_mean_px\": " << num(m.edge_offset_mean) << ", \"edge_offset_max_px\": "
           << num(m.edge_offset_max) << ", \"crawl_rms_px\": " << num(m.crawl_rms) << ", \"crawl_max_px\": "
           << num(m.crawl_max) << ", \"flash_rms_255\": " << num(m.flash_rms) << ", \"flash_max_255\": "
-          << num(m.flash_max) << ", \"mean_error_255\": " << num(m.mean_error) << ", \"highlight_frames\": "
+          << num(m.flash_max) << ", \"flash_area_pct\": " << num(m.flash_area) << ", \"mean_error_255\": " << num(m.mean_error) << ", \"highlight_frames\": "
           << m.highlight_frames << ", \"edge_frames\": " << m.edge_frames << "}}"
           << (i + 1 < study.configs.size() ? "," : "") << "\n";
     }
@@ -139,14 +139,15 @@ Image8 motion_strip(const MotionStudy& study, const std::string& title, int cell
 std::string motion_table(const MotionStudy& study) {
     std::ostringstream s;
     char b[256];
-    std::snprintf(b, sizeof b, "%-12s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "config", "flick_rms", "flick_max",
-                  "pos_rms", "step_rms", "edge_mean", "crawl_rms", "flash_max", "flash_rms", "mean_err");
+    std::snprintf(b, sizeof b, "%-12s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "config", "flick_rms", "flick_max",
+                  "swing", "pos_rms", "step_rms", "edge_mean", "crawl_rms", "flash_max", "flash_pct", "mean_err");
     s << b;
     for (size_t i = 0; i < study.configs.size(); ++i) {
         StabilitySummary m = study.meters[i].summary();
-        std::snprintf(b, sizeof b, "%-12s %9.2f %9.2f %9.2f %9.2f %9.2f %9.3f %9.2f %9.2f %9.2f\n",
-                      motion_config_name(study.configs[i]).c_str(), m.flicker_rms, m.flicker_max, m.position_rms,
-                      m.step_rms, m.edge_offset_mean, m.crawl_rms, m.flash_max, m.flash_rms, m.mean_error);
+        std::snprintf(b, sizeof b, "%-12s %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f\n",
+                      motion_config_name(study.configs[i]).c_str(), m.flicker_rms, m.flicker_max, m.peak_swing,
+                      m.position_rms, m.step_rms, m.edge_offset_mean, m.crawl_rms, m.flash_max, m.flash_area,
+                      m.mean_error);
         s << b;
     }
     return s.str();

@@ -29,11 +29,13 @@ TEST_P(AutoQuality, ChoiceMeetsToleranceAndIsCheaperThanTheMostAccurate) {
     ASSERT_TRUE(choice.ok()) << choice.error().message;
     std::printf("  %s: %s\n", GetParam(), choice->reason.c_str());
     ASSERT_TRUE(choice->met);
-    GroundTruth truth = render_ground_truth(s);
-    auto img = r->render_float(apply_configuration(s, choice->config));
+    TruthOptions to;
+    to.coverage_samples = 4;
+    GroundTruth truth = render_ground_truth(s, to);
+    auto img = r->render_float(apply_choice(s, *choice));
     ASSERT_TRUE(img.ok());
-    double e = error_against_truth(*img, truth, true, false).mean;
-    std::printf("  %s: full-size error %.3f/255\n", GetParam(), e);
+    double e = error_against_truth(*img, truth, false, false).mean;
+    std::printf("  %s: full-size image-scope error %.3f/255 (predicted %.3f)\n", GetParam(), e, choice->predicted);
     EXPECT_LE(e, o.tolerance);
     EXPECT_LT(choice->work, choice->most_accurate_work);
     EXPECT_EQ(r->validation_messages(), 0u);

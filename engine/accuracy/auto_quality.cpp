@@ -1,7 +1,7 @@
 #include "accuracy/auto_quality.h"
 
-#include "accuracy/sweep.h"
-#include "truth/ground_truth.h"
+#include "scene/area_light.h"
+#include "scene/tessellation_level.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,104 +10,292 @@
 
 namespace glint {
 
-Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene, const AutoQualityOptions& opt) {
-    auto t0 = std::chrono::steady_clock::now();
-    bool area = std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.type == LightType::area; });
-    bool procedural = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) {
-        return !std::holds_alternative<MeshShape>(o.shape) && !std::holds_alternative<ZigzagShape>(o.shape);
-    });
-    std::vector<int> levels = procedural ? opt.levels : std::vector<int>{0};
-    std::vector<int> samples = area ? opt.samples : std::vector<int>{0};
+namespace {
 
-    Scene probe = scene;
-    probe.render.msaa = 1;
-    double scale = double(opt.probe_size) / std::max(scene.render.width, scene.render.height);
-    if (scale < 1) {
-        probe.render.width = std::max(8, int(std::lround(scene.render.width * scale)));
-        probe.render.height = std::max(8, int(std::lround(scene.render.height * scale)));
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The work model, in units of one Phong light evaluation at one pixel (about 1e-5 ms on the
+// 2-core CI machine's lavapipe). The weights come from scripts/fit_work_model.py (a sphere at
+// levels 8..128, 1 and 16 lights, 1x and 4x MSAA, 512x512, fastest of 25 warm frames, each weight
+// from one controlled pair of frames): a Gouraud vertex-light costs about 2 Phong pixel-lights, a
+// flat polygon-light 4 (every corner of the polygon runs the lit branch), rasterising a covered
+// pixel about 0.5, a triangle about 30, and more as triangles shrink below a few pixels (65k
+// triangles cost 60x what 4k do, not 16x); 4x MSAA costs about 7 per image pixel and 3x the Phong
+// shading (lavapipe shades partly covered pixels per sample).
+constexpr double kFlatPolygonLight = 4.0, kGouraudVertexLight = 2.0, kPhongPixelLight = 1.0;
+constexpr double kMsaaPhong = 3.0;
+constexpr double kCoveredPixel = 0.5, kTriangle = 30.0, kSmallTriangles = 4000.0;
+constexpr double kMsaaWorkPerPixel = 7.0;
+constexpr double kUnitMs = 1e-5;
+
+struct Plan {
+    std::vector<size_t> object_option; // index into ObjectErrors::options
+    std::vector<size_t> light_option;  // index into LightErrors::options
+    double error = 0, work = 0;
+};
+
+double lights_of(const ErrorModel& m, const Plan& p) {
+    double n = m.fixed_lights;
+    for (size_t l = 0; l < m.lights.size(); ++l) n += m.lights[l].options[p.light_option[l]].samples;
+    return std::max(n, 1.0);
+}
+
+// Cost of one light at the option's evaluation points.
+double per_light(const ObjectOption& c, int msaa) {
+    switch (c.shading) {
+    case Shading::flat: return kFlatPolygonLight * c.points;
+    case Shading::gouraud: return kGouraudVertexLight * c.points;
+    case Shading::phong: return kPhongPixelLight * c.points * (msaa == 4 ? kMsaaPhong : 1.0);
     }
-    GroundTruth truth = render_ground_truth(probe);
-    double covered_full = double(truth.stats.covered_pixels) * (double(scene.render.width) * scene.render.height) /
-                          (double(probe.render.width) * probe.render.height);
+    return c.points;
+}
 
-    AutoQualityChoice best;
-    auto probe_error = [&](const Configuration& c) -> Result<double> {
-        auto img = renderer.render_float(apply_configuration(probe, c));
-        if (!img) return img.error();
-        ++best.probes;
-        return error_against_truth(*img, truth, true, false).mean;
-    };
+double object_work(const ObjectErrors& o, const ObjectOption& c, double lights, int msaa) {
+    return lights * per_light(c, msaa) + kCoveredPixel * o.pixels +
+           kTriangle * c.triangles * std::max(1.0, std::sqrt(c.triangles / kSmallTriangles));
+}
+
+void evaluate(const ErrorModel& m, Plan& p, double image_pixels) {
+    const double lights = lights_of(m, p);
+    p.error = p.work = 0;
+    for (size_t o = 0; o < m.objects.size(); ++o) {
+        const ObjectOption& c = m.objects[o].options[p.object_option[o]];
+        p.error += c.error;
+        p.work += object_work(m.objects[o], c, lights, m.msaa);
+    }
+    for (size_t l = 0; l < m.lights.size(); ++l) p.error += m.lights[l].options[p.light_option[l]].error;
+    if (m.msaa == 4) p.work += kMsaaWorkPerPixel * image_pixels;
+}
+
+// Each choice minimises work + lambda * error, the objects given the lights' counts and the
+// lights given the objects' evaluation points (two rounds).
+Plan plan_for(const ErrorModel& m, double lambda, double image_pixels) {
+    Plan p;
+    p.object_option.assign(m.objects.size(), 0);
+    p.light_option.assign(m.lights.size(), 0);
+    for (size_t l = 0; l < m.lights.size(); ++l) p.light_option[l] = m.lights[l].options.size() / 2;
+    for (int round = 0; round < 2; ++round) {
+        const double lights = lights_of(m, p);
+        double points = 0;
+        for (size_t o = 0; o < m.objects.size(); ++o) {
+            const ObjectErrors& oe = m.objects[o];
+            double best = 1e300;
+            for (size_t k = 0; k < oe.options.size(); ++k) {
+                double v = object_work(oe, oe.options[k], lights, m.msaa) + lambda * oe.options[k].error;
+                if (v < best) {
+                    best = v;
+                    p.object_option[o] = k;
+                }
+            }
+            points += per_light(oe.options[p.object_option[o]], m.msaa);
+        }
+        for (size_t l = 0; l < m.lights.size(); ++l) {
+            const LightErrors& le = m.lights[l];
+            double best = 1e300;
+            for (size_t k = 0; k < le.options.size(); ++k) {
+                double v = le.options[k].samples * points + lambda * le.options[k].error;
+                if (v < best) {
+                    best = v;
+                    p.light_option[l] = k;
+                }
+            }
+        }
+    }
+    evaluate(m, p, image_pixels);
+    return p;
+}
+
+// The cheapest plan whose predicted error is at most `target` (or the most accurate one).
+Plan cheapest_under(const ErrorModel& m, double target, double image_pixels, bool* met) {
+    Plan hi = plan_for(m, 1e15, image_pixels);
+    *met = hi.error <= target;
+    if (!*met) return hi;
+    Plan lo = plan_for(m, 0.0, image_pixels);
+    if (lo.error <= target) return lo;
+    double a = -6, b = 15; // log10 lambda
+    Plan best = hi;
+    for (int i = 0; i < 48; ++i) {
+        double mid = 0.5 * (a + b);
+        Plan p = plan_for(m, std::pow(10.0, mid), image_pixels);
+        if (p.error <= target) {
+            if (p.work < best.work) best = p;
+            b = mid;
+        } else {
+            a = mid;
+        }
+    }
+    return best;
+}
+
+std::string option_label(const ObjectOption& c) {
+    return std::string(shading_name(c.shading)) + (c.level > 0 ? " L" + std::to_string(c.level) : "");
+}
+
+} // namespace
+
+Scene apply_choice(const Scene& scene, const AutoQualityChoice& c) {
+    Scene s = scene;
+    s.render.msaa = c.msaa;
+    s.render.area_samples = 0;
+    for (size_t o = 0; o < c.objects.size() && o < s.objects.size(); ++o) {
+        s.objects[o].shading = c.objects[o].shading;
+        s.objects[o].shape = retessellate(scene.objects[o].shape, c.objects[o].level);
+    }
+    for (const LightChoice& l : c.lights) s.lights[l.light] = with_sample_count(scene.lights[l.light], l.samples);
+    return s;
+}
+
+Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene, const AutoQualityOptions& opt) {
+    auto t0 = Clock::now();
+    const double image_pixels = double(scene.render.width) * double(scene.render.height);
+    const double target = opt.tolerance * opt.margin;
+    ErrorModelOptions mo = opt.model;
+    mo.image_scope = opt.image_scope;
+
+    std::vector<int> msaas{1};
+    if (opt.image_scope && opt.try_msaa) msaas.push_back(4);
     struct Candidate {
-        Configuration config;
-        double error, work;
+        ErrorModel model;
+        Plan plan;
+        bool met;
     };
     std::vector<Candidate> candidates;
-    const double limit = opt.tolerance * opt.margin;
-    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
-        int level = -1;
-        for (int l : levels) {
-            auto e = probe_error({shading, l, samples.back()});
-            if (!e) return e.error();
-            if (*e <= limit) {
-                level = l;
-                break;
+    for (int msaa : msaas) {
+        // MSAA's own work (kMsaaWorkPerPixel per pixel) is a floor under any 4x plan: when the
+        // 1x plan meets E for less, 4x cannot be cheaper, and is not predicted at all.
+        if (msaa == 4 && candidates[0].met && candidates[0].plan.work <= kMsaaWorkPerPixel * image_pixels) break;
+        Candidate c{predict_errors(scene, msaa, mo), {}, false};
+        c.plan = cheapest_under(c.model, target, image_pixels, &c.met);
+        candidates.push_back(std::move(c));
+    }
+    // The cheapest that meets the target; else the most accurate.
+    size_t pick = 0;
+    for (size_t i = 1; i < candidates.size(); ++i) {
+        const Candidate &a = candidates[pick], &b = candidates[i];
+        if ((b.met && !a.met) || (b.met == a.met && (b.met ? b.plan.work < a.plan.work : b.plan.error < a.plan.error)))
+            pick = i;
+    }
+    Candidate& chosen = candidates[pick];
+    const ErrorModel& m = chosen.model;
+    AutoQualityChoice out;
+    out.msaa = m.msaa;
+    out.met = chosen.met;
+    out.predict_ms = ms_since(t0);
+
+    // The most accurate plan and the cheapest uniform one, for the report.
+    {
+        Plan most = plan_for(m, 1e15, image_pixels);
+        out.most_accurate_work = most.work;
+        for (Shading sh : {Shading::flat, Shading::gouraud, Shading::phong})
+            for (int level : mo.levels)
+                for (size_t ls = 0; ls < (m.lights.empty() ? 1 : mo.light_samples.size()); ++ls) {
+                    Plan p;
+                    bool ok = true;
+                    for (const ObjectErrors& oe : m.objects) {
+                        size_t k = oe.options.size();
+                        for (size_t j = 0; j < oe.options.size(); ++j)
+                            if (oe.options[j].shading == sh && (oe.options[j].level == level || oe.options[j].level == 0)) k = j;
+                        ok = ok && k < oe.options.size();
+                        p.object_option.push_back(k);
+                    }
+                    if (!ok) continue;
+                    p.light_option.assign(m.lights.size(), ls);
+                    evaluate(m, p, image_pixels);
+                    if (p.error <= target && (out.uniform_work == 0 || p.work < out.uniform_work)) {
+                        out.uniform_work = p.work;
+                        out.uniform_label = configuration_label({sh, level, m.lights.empty() ? 0 : m.lights[0].options[ls].samples});
+                    }
+                }
+    }
+
+    auto t_verify = Clock::now();
+    std::vector<dvec3> truth = sampled_truth(scene, m, mo);
+    Plan plan = chosen.plan;
+    auto fill = [&] {
+        out.objects.clear();
+        out.lights.clear();
+        const double lights = lights_of(m, plan);
+        for (size_t o = 0; o < m.objects.size(); ++o) {
+            const ObjectErrors& oe = m.objects[o];
+            const ObjectOption& c = oe.options[plan.object_option[o]];
+            ObjectChoice ch{oe.name, c.shading, c.level, c.error, 0, object_work(oe, c, lights, m.msaa), {}};
+            // Why: the cheaper options it passed over, with the error each would have added.
+            std::string why;
+            for (const ObjectOption& alt : oe.options)
+                if (object_work(oe, alt, lights, m.msaa) < ch.work && alt.error > c.error &&
+                    (alt.level == c.level || alt.shading == c.shading)) {
+                    char buf[96];
+                    std::snprintf(buf, sizeof buf, "%s%s +%.2f", why.empty() ? "" : ", ", option_label(alt).c_str(),
+                                  alt.error - c.error);
+                    why += buf;
+                }
+            ch.why = why.empty() ? "the cheapest option" : "cheaper: " + why;
+            out.objects.push_back(ch);
+        }
+        for (size_t l = 0; l < m.lights.size(); ++l)
+            out.lights.push_back({m.lights[l].light, m.lights[l].options[plan.light_option[l]].samples,
+                                  m.lights[l].options[plan.light_option[l]].error});
+        out.predicted = plan.error;
+        out.work = plan.work;
+    };
+    fill();
+    for (;;) {
+        auto img = renderer.render_float(apply_choice(scene, out));
+        if (!img) return img.error();
+        std::vector<double> per_object;
+        out.measured = sampled_error(*img, m, truth, &per_object);
+        out.image = std::move(img.value());
+        for (size_t o = 0; o < out.objects.size(); ++o) out.objects[o].measured = per_object[o];
+        if (out.measured <= opt.tolerance || out.repairs >= size_t(opt.max_repairs) || !out.met) break;
+        // Repair: the worst object takes its next more accurate option (least extra work).
+        size_t worst = size_t(std::max_element(per_object.begin(), per_object.end()) - per_object.begin());
+        const ObjectErrors& oe = m.objects[worst];
+        const ObjectOption& cur = oe.options[plan.object_option[worst]];
+        const double lights = lights_of(m, plan);
+        size_t better = plan.object_option[worst];
+        double best_work = 1e300;
+        for (size_t k = 0; k < oe.options.size(); ++k)
+            if (oe.options[k].error < cur.error && object_work(oe, oe.options[k], lights, m.msaa) < best_work) {
+                best_work = object_work(oe, oe.options[k], lights, m.msaa);
+                better = k;
             }
-        }
-        if (level < 0) continue;
-        for (int n : samples) {
-            Configuration c{shading, level, n};
-            auto e = probe_error(c);
-            if (!e) return e.error();
-            if (*e > limit) continue;
-            candidates.push_back({c, *e, work_estimate(apply_configuration(scene, c), covered_full)});
-            break;
-        }
+        if (better == plan.object_option[worst]) break;
+        plan.object_option[worst] = better;
+        evaluate(m, plan, image_pixels);
+        fill();
+        ++out.repairs;
     }
-    best.candidates = candidates.size();
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.work < b.work; });
-    Configuration most{Shading::phong, levels.back(), samples.back()};
-    best.most_accurate_work = work_estimate(apply_configuration(scene, most), covered_full);
-    best.met = false;
-    if (!candidates.empty()) {
-        Scene full = scene;
-        full.render.msaa = 1;
-        GroundTruth full_truth = render_ground_truth(full);
-        for (const Candidate& c : candidates) {
-            if (best.verifications >= size_t(opt.max_verifications)) break;
-            auto img = renderer.render_float(apply_configuration(full, c.config));
-            if (!img) return img.error();
-            ++best.verifications;
-            double e = error_against_truth(*img, full_truth, true, false).mean;
-            if (e <= opt.tolerance) {
-                best.config = c.config;
-                best.probe_error = c.error;
-                best.full_error = e;
-                best.work = c.work;
-                best.met = true;
-                break;
-            }
-        }
-    }
-    if (!best.met) {
-        best.config = most;
-        best.work = best.most_accurate_work;
-    }
-    best.choose_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (out.measured > opt.tolerance) out.met = false;
+    out.verify_ms = ms_since(t_verify);
+    out.choose_ms = ms_since(t0);
+
     char line[512];
-    if (best.met)
-        std::snprintf(line, sizeof line,
-                      "chose %s: error %.3f/255 at full size (%.3f/255 at the probe; tolerance %.3f/255), %.1f%% of "
-                      "the work of the most accurate configuration %s; %zu probes, %zu candidates, %zu full-size "
-                      "checks; choosing took %.0f ms",
-                      configuration_label(best.config).c_str(), best.full_error, best.probe_error, opt.tolerance,
-                      100.0 * best.work / best.most_accurate_work, configuration_label(most).c_str(), best.probes,
-                      best.candidates, best.verifications, best.choose_ms);
-    else
-        std::snprintf(line, sizeof line,
-                      "no configuration met %.3f/255; using the most accurate, %s (%zu probes, %zu full-size checks, %.0f ms)",
-                      opt.tolerance, configuration_label(most).c_str(), best.probes, best.verifications, best.choose_ms);
-    best.reason = line;
-    return best;
+    std::snprintf(line, sizeof line,
+                  "%s %.3f/255 at %zu sampled pixels (predicted %.3f, tolerance %.3f, %s scope), msaa %d; work ~%.1f ms, %.0f%% "
+                  "of the most accurate%s; %zu repair(s); predicting %.0f ms, verifying %.0f ms",
+                  out.met ? "met:" : "NOT met:", out.measured, m.samples.size(), out.predicted, opt.tolerance,
+                  opt.image_scope ? "image" : "interior", out.msaa, out.work * kUnitMs, 100.0 * out.work / std::max(out.most_accurate_work, 1e-9),
+                  out.uniform_work > 0
+                      ? (", " + std::to_string(int(std::lround(100.0 * out.work / out.uniform_work))) +
+                         "% of the cheapest uniform choice (" + out.uniform_label + ")")
+                            .c_str()
+                      : "",
+                  out.repairs, out.predict_ms, out.verify_ms);
+    out.reason = line;
+    for (const ObjectChoice& c : out.objects) {
+        char buf[512];
+        std::snprintf(buf, sizeof buf, "\n  %s: %s%s, predicted %.3f/255, measured %.3f/255 (%s)", c.name.c_str(),
+                      shading_name(c.shading), c.level > 0 ? (" L" + std::to_string(c.level)).c_str() : "",
+                      c.predicted, c.measured, c.why.c_str());
+        out.reason += buf;
+    }
+    for (const LightChoice& l : out.lights) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "\n  lights[%zu]: %d samples, predicted %.3f/255", l.light, l.samples, l.predicted);
+        out.reason += buf;
+    }
+    return out;
 }
 
 } // namespace glint

@@ -1,18 +1,20 @@
-// `--quality auto`: the cheapest configuration (shading mode, tessellation level, area-light
-// samples) whose error against the ground truth stays under a tolerance. "Model no more than a
-// scene needs."
+// `--quality auto`: per object a shading mode and tessellation level, per area light a sample
+// count, and for the frame 1x or 4x MSAA, whose predicted image error stays under a tolerance
+// at the least predicted work. "Model no more than a scene needs", literally.
 //
-// How it chooses, cheaply: the scene is probed at low resolution (longest side `probe_size`)
-// against a ground truth of the same size. For each shading mode it finds the coarsest level that
-// passes with the most samples, then the fewest samples that pass at that level (the two errors
-// add up roughly independently), so it renders about modes x (levels + samples) small images.
-// The passing configurations are ranked by work_estimate() at the full size, and the cheapest is
-// verified once at the full size against the full-size truth: errors concentrated near edges and
-// silhouettes do not scale with resolution, so a probe can pass a configuration the full image
-// fails. A failed verification moves on to the next candidate (at most `max_verifications`).
+// How it chooses (accuracy/error_model.h): the error of every option is predicted at sampled
+// pixels of the full-size image, without rendering. The choice minimises
+//   work = sum over objects of (lights * evaluation points + 0.1 * pixels + triangles)
+//          (+ 0.5 per image pixel with MSAA 4)
+// subject to sum of predicted errors <= margin * tolerance, by a Lagrangian search (each object
+// and light takes the option minimising work + lambda * error; lambda is bisected). The choice is
+// rendered once at full size and verified at the sampled pixels against the truth there; if it
+// fails, the object with the largest measured error moves to its next more accurate option and
+// the frame is rendered again (at most max_repairs times). The verified render is returned.
 #pragma once
 
 #include "accuracy/configuration.h"
+#include "accuracy/error_model.h"
 
 #include <glint/renderer.h>
 
@@ -22,28 +24,50 @@
 namespace glint {
 
 struct AutoQualityOptions {
-    double tolerance = 1.0; // mean abs error vs truth, 1/255 units, RGB, silhouettes excluded
-    double margin = 0.8;          // probes must reach tolerance * margin
-    int probe_size = 128;
-    int max_verifications = 4;
-    std::vector<int> levels{4, 8, 16, 32, 64, 128};
-    std::vector<int> samples{1, 2, 4, 8, 16, 32, 64};
+    double tolerance = 1.0;  // mean abs error vs the truth, 1/255 units, RGB
+    bool image_scope = true; // false: silhouette pixels excluded ("interior", the old definition)
+    double margin = 0.8;     // the prediction must reach tolerance * margin
+    int max_repairs = 3;
+    bool try_msaa = true;    // image scope: consider 4x MSAA where it is the cheapest way to meet E
+    ErrorModelOptions model;
+};
+
+struct ObjectChoice {
+    std::string name;
+    Shading shading = Shading::phong;
+    int level = 0;            // 0: the object's own tessellation
+    double predicted = 0;     // its contribution to the image error, 1/255
+    double measured = 0;      // at the sampled pixels of the verified render
+    double work = 0;
+    std::string why;
+};
+
+struct LightChoice {
+    size_t light = 0;
+    int samples = 0;
+    double predicted = 0;
 };
 
 struct AutoQualityChoice {
-    Configuration config;
-    double probe_error = 0;       // of the chosen configuration, 1/255 units
-    double full_error = 0;        // of the chosen configuration at full size (the verification)
-    double work = 0;              // work_estimate at full size
-    double most_accurate_work = 0;// phong, finest level, most samples
-    size_t probes = 0;            // small renders made
-    size_t candidates = 0;        // configurations that passed the probe
-    size_t verifications = 0;     // full-size checks made
-    double choose_ms = 0;         // cost of choosing (truth + probes)
-    bool met = true;              // false: nothing passed; the most accurate configuration is returned
-    std::string reason;           // one line for a person
+    std::vector<ObjectChoice> objects;
+    std::vector<LightChoice> lights;
+    int msaa = 1;
+    double predicted = 0;          // sum of the chosen options' predicted errors
+    double measured = 0;           // the verified render at the sampled pixels
+    double work = 0;
+    double uniform_work = 0;       // cheapest uniform configuration predicted to meet E (0: none)
+    std::string uniform_label;
+    double most_accurate_work = 0; // phong, finest level, most samples
+    size_t repairs = 0;
+    double predict_ms = 0, verify_ms = 0, choose_ms = 0;
+    bool met = true;               // false: nothing met E; the most accurate choice is returned
+    ImageF image;                  // the verified render (float, full size)
+    std::string reason;            // lines for a person
 };
 
 Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene, const AutoQualityOptions& options);
+
+// The scene with the choice applied (per-object shading and shape, per-light samples, msaa).
+Scene apply_choice(const Scene& scene, const AutoQualityChoice& choice);
 
 } // namespace glint

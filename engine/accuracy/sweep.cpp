@@ -62,7 +62,11 @@ Result<SweepResult> run_sweep(Renderer& renderer, const Scene& scene, const Swee
 
     Scene base = scene;
     base.render.msaa = 1; // the truth samples pixel centres; so do the configurations
-    GroundTruth truth = render_ground_truth(base, options.truth);
+    // Silhouette pixels hold their coverage (4x4 rays) so that the image-scope error means what a
+    // viewer sees; the interior error leaves them out either way.
+    TruthOptions to = options.truth;
+    to.coverage_samples = std::max(to.coverage_samples, 4);
+    GroundTruth truth = render_ground_truth(base, to);
     result.truth_ms = truth.stats.ms;
     double covered = double(truth.stats.covered_pixels);
 
@@ -88,6 +92,7 @@ Result<SweepResult> run_sweep(Renderer& renderer, const Scene& scene, const Swee
                 p.max_error = e.max;
                 p.psnr = e.psnr;
                 p.ssim = e.ssim;
+                p.image_error = error_against_truth(*img, truth, false, false).mean;
                 p.work = work_estimate(s, covered);
                 result.points.push_back(p);
                 if (progress) progress(++done, total);

@@ -27,6 +27,7 @@ struct SweepPoint {
     double median_ms = 0;       // warm frame: record + submit + wait + readback (RGBA8)
     double mean_error = 0;      // mean abs error vs truth, in 1/255 units (RGB, silhouettes excluded)
     double max_error = 0;       // in 1/255 units
+    double image_error = 0;     // mean abs error over every pixel, silhouettes against their coverage
     double psnr = 0, ssim = 0;
     double work = 0;            // work_estimate()
     bool pareto = false;        // no other point is both faster and more accurate

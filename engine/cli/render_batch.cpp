@@ -36,7 +36,7 @@ std::string batch_options(const Args& args) {
 
 int run_render_batch(const Args& args) {
     // What a single render does besides writing one PNG has no meaning for a batch.
-    for (const char* flag : {"--output", "--float", "--reference", "--update-reference", "--quality", "--tolerance",
+    for (const char* flag : {"--output", "--float", "--reference", "--update-reference", "--quality", "--tolerance", "--tolerance-scope",
                              "--error", "--fail", "--fail-percent", "--hard-fail", "--allow-failures", "--warn",
                              "--warn-percent", "--hard-warn", "--png-depth", "--exr-type", "--background", "--json"})
         if (args.has(flag))

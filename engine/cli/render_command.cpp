@@ -43,8 +43,9 @@ const std::vector<OptionSpec> kOwnSpecs = {
     {"--background", "", "scene|transparent", "transparent: alpha 0 where nothing was drawn (PNG straight "
                                               "alpha, EXR premultiplied; PFM has no alpha); default scene"},
     {"--json", "", "", "print one JSON object describing the render on stdout (and nothing else there)"},
-    {"--quality", "", "MODE", "auto: the cheapest shading/tessellation/area samples under --tolerance"},
+    {"--quality", "", "MODE", "auto: per object the cheapest shading and tessellation, per area light the fewest samples, and msaa, under --tolerance"},
     {"--tolerance", "", "E", "with --quality auto: mean abs error vs the ground truth, 1/255 units (default 1)"},
+    {"--tolerance-scope", "", "S", "image (every pixel, edges against pixel coverage; default) | interior (silhouettes excluded)"},
     {"--error", "", "", "also report the error against the ground truth (renders it on the CPU)"},
     {"--reference", "", "GOLDEN.png", "compare the PNG with a golden image; exit codes as glint diff"},
     {"--update-reference", "", "", "write the golden when it is missing or differs (never when CI is set)"},
@@ -256,6 +257,12 @@ int run_render(const std::vector<std::string>& argv) {
         if (!e) return report_usage(e.error());
         aq.tolerance = *e;
     }
+    if (auto v = args.get("--tolerance-scope")) {
+        if (!auto_quality) return report_usage(input_error("--tolerance-scope goes with --quality auto"));
+        if (*v != "image" && *v != "interior")
+            return report_usage(input_error("--tolerance-scope: expected image | interior, got '" + *v + "'"));
+        aq.image_scope = *v == "image";
+    }
 
     long benchmark_frames = 0;
     if (auto v = args.get("--benchmark")) {
@@ -295,8 +302,25 @@ int run_render(const std::vector<std::string>& argv) {
         auto choice = choose_quality(r, *scene, aq);
         if (!choice) return finish(report(choice.error()));
         if (!quiet) std::fprintf(info, "quality auto: %s\n", choice->reason.c_str());
-        summary["quality"] = choice->reason;
-        *scene = apply_configuration(*scene, choice->config);
+        nlohmann::ordered_json q;
+        q["met"] = choice->met;
+        q["tolerance"] = aq.tolerance;
+        q["scope"] = aq.image_scope ? "image" : "interior";
+        q["predicted"] = choice->predicted;
+        q["measured_sampled"] = choice->measured;
+        q["msaa"] = choice->msaa;
+        q["work"] = choice->work;
+        q["uniform_work"] = choice->uniform_work;
+        q["most_accurate_work"] = choice->most_accurate_work;
+        q["repairs"] = choice->repairs;
+        q["choose_ms"] = choice->choose_ms;
+        for (const ObjectChoice& c : choice->objects)
+            q["objects"].push_back({{"name", c.name}, {"shading", shading_name(c.shading)}, {"level", c.level},
+                                    {"predicted", c.predicted}, {"measured", c.measured}, {"why", c.why}});
+        for (const LightChoice& l : choice->lights)
+            q["lights"].push_back({{"light", l.light}, {"samples", l.samples}, {"predicted", l.predicted}});
+        summary["quality"] = q;
+        *scene = apply_choice(*scene, *choice);
     }
 
     // Which images the outputs need: the GPU's 8-bit target for an 8-bit PNG (and --reference,
@@ -407,16 +431,23 @@ int run_render(const std::vector<std::string>& argv) {
                      create_ms, stats.prepare_ms, stats.draw_ms, write_ms, written.c_str());
     }
     if (args.has("--error")) {
+        // Both scopes: interior (silhouette pixels excluded) and image (every pixel, against a
+        // truth that supersamples silhouette pixels 4x4 for their coverage).
         Scene truth_scene = *scene;
         truth_scene.render.msaa = 1;
-        GroundTruth truth = render_ground_truth(truth_scene);
+        TruthOptions to;
+        to.coverage_samples = 4;
+        GroundTruth truth = render_ground_truth(truth_scene, to);
         ErrorSummary e = error_against_truth(*imagef, truth);
-        summary["error"] = {{"mean", e.mean}, {"max", e.max}, {"psnr_db", e.psnr}, {"ssim", e.ssim}, {"truth_ms", truth.stats.ms}};
+        ErrorSummary all = error_against_truth(*imagef, truth, false, false);
+        summary["error"] = {{"mean", e.mean},   {"max", e.max},         {"psnr_db", e.psnr},
+                            {"ssim", e.ssim},   {"image_mean", all.mean}, {"image_max", all.max},
+                            {"truth_ms", truth.stats.ms}};
         if (!json)
-            std::fprintf(info, "error vs ground truth (%.0f ms on the CPU): mean %.3f/255, max %.1f/255, PSNR %.1f dB, "
-                         "SSIM %.5f (RGB, silhouette pixels excluded%s)\n",
-                         truth.stats.ms, e.mean, e.max, e.psnr, e.ssim,
-                         scene->render.msaa == 4 ? "; rendered with 4x MSAA, the truth samples pixel centres" : "");
+            std::fprintf(info, "error vs ground truth (%.0f ms on the CPU): interior mean %.3f/255, max %.1f/255, "
+                         "PSNR %.1f dB, SSIM %.5f; image (silhouettes against 4x4 coverage) mean %.3f/255, max "
+                         "%.1f/255\n",
+                         truth.stats.ms, e.mean, e.max, e.psnr, e.ssim, all.mean, all.max);
     }
     int code = 0;
     nlohmann::ordered_json ref;

@@ -114,11 +114,11 @@ int run_sweep(const std::vector<std::string>& argv) {
     if (!result) return check_validation((*renderer)->validation_messages(), report(result.error()));
 
     std::ostringstream csv;
-    csv << "shading,level,area_samples,median_ms,mean_error_255,max_error_255,psnr_db,ssim,work,pareto\n";
+    csv << "shading,level,area_samples,median_ms,mean_error_255,max_error_255,psnr_db,ssim,work,pareto,image_error_255\n";
     for (const SweepPoint& p : result->points)
         csv << shading_name(p.config.shading) << "," << p.config.tessellation << "," << p.config.area_samples << ","
             << p.median_ms << "," << p.mean_error << "," << p.max_error << "," << p.psnr << "," << p.ssim << ","
-            << p.work << "," << (p.pareto ? 1 : 0) << "\n";
+            << p.work << "," << (p.pareto ? 1 : 0) << "," << p.image_error << "\n";
     Chart chart;
     chart.title = args.get("--title").value_or(std::filesystem::path(args.positional[0]).filename().string()) +
                   ": error vs frame time (" + std::to_string(scene->render.width) + "x" +

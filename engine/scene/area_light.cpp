@@ -77,6 +77,20 @@ dvec3 place(const Light& light, dvec2 s) {
 
 } // namespace
 
+Light with_sample_count(const Light& light, int n) {
+    Light l = light;
+    if (light.type != LightType::area || n <= 0) return l;
+    if (light.area_shape == AreaShape::line || light.pattern == SamplePattern::low_discrepancy) {
+        l.samples_u = n;
+        l.samples_v = 1;
+        return l;
+    }
+    const GridSize g = grid_size(light, n);
+    l.samples_u = g.nu;
+    l.samples_v = g.nv;
+    return l;
+}
+
 int area_light_sample_count(const Light& light, int override_count) {
     if (light.area_shape == AreaShape::line) return override_count > 0 ? override_count : std::max(light.samples_u, 1);
     if (light.pattern == SamplePattern::low_discrepancy)

@@ -20,6 +20,10 @@ namespace glint {
 std::vector<dvec3> area_light_samples(const Light& light, int override_count = 0);
 
 // Number of samples area_light_samples returns, without making them.
+// The light with its own sample counts set so that it gives what an override of n would (per-light
+// choices of `--quality auto`).
+Light with_sample_count(const Light& light, int n);
+
 int area_light_sample_count(const Light& light, int override_count = 0);
 
 } // namespace glint

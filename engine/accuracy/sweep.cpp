@@ -98,6 +98,7 @@ Result<SweepResult> run_sweep(Renderer& renderer, const Scene& scene, const Swee
                 if (progress) progress(++done, total);
             }
     mark_pareto(result.points);
+    result.truth = std::move(truth);
     return result;
 }
 

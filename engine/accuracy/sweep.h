@@ -37,6 +37,7 @@ struct SweepResult {
     std::vector<SweepPoint> points;
     double truth_ms = 0;
     bool has_area_lights = false, has_procedural_shapes = false;
+    GroundTruth truth; // at the scene's size, 1x, silhouettes with their coverage
 };
 
 // The grid collapses where a scene has nothing to vary (no area lights: samples; no procedural

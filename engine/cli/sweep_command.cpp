@@ -2,12 +2,14 @@
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
 
+#include "accuracy/auto_quality.h"
 #include "accuracy/sweep.h"
 #include "io/image_io.h"
 #include "report/chart.h"
 
 #include <glint/renderer.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -24,6 +26,8 @@ const std::vector<OptionSpec> kOwnSpecs = {
     {"--samples", "", "LIST", "area-light samples, default 1,2,4,8,16,32"},
     {"--frames", "", "K", "timed warm frames per configuration (median), default 5"},
     {"--title", "", "TEXT", "chart title (default: the scene file)"},
+    {"--auto", "", "LIST", "also chart --quality auto's per-object choice at these tolerances (1/255), e.g. 1,2"},
+    {"--error-scope", "", "S", "the chart's error: interior (silhouettes excluded; default) | image (every pixel, silhouettes against coverage)"},
     {"--device", "", "NAME|INDEX", "Vulkan device (default: lavapipe)"},
     {"--quiet", "-q", "", "no progress bar or summary"},
 };
@@ -101,6 +105,22 @@ int run_sweep(const std::vector<std::string>& argv) {
         if (!n) return report_usage(n.error());
         options.frames = int(*n);
     }
+    std::vector<double> autos;
+    if (auto v = args.get("--auto")) {
+        std::stringstream ss(*v);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            auto e = parse_double(item, "--auto", 1e-3, 255.0);
+            if (!e) return report_usage(e.error());
+            autos.push_back(*e);
+        }
+    }
+    bool image_scope = false;
+    if (auto v = args.get("--error-scope")) {
+        if (*v != "image" && *v != "interior")
+            return report_usage(input_error("--error-scope: expected image | interior, got '" + *v + "'"));
+        image_scope = *v == "image";
+    }
     if (Status s = check_scene_flags(args); !s) return report_usage(s.error());
     auto scene = load_scene_with_flags(args.positional[0], args, args.has("--quiet"));
     if (!scene) return report(scene.error());
@@ -124,11 +144,44 @@ int run_sweep(const std::vector<std::string>& argv) {
                   ": error vs frame time (" + std::to_string(scene->render.width) + "x" +
                   std::to_string(scene->render.height) + ", lavapipe)";
     chart.x_label = "median warm frame time, ms (render + readback)";
-    chart.y_label = "mean abs error vs ground truth (1/255)";
+    chart.y_label = image_scope ? "mean abs error vs ground truth, every pixel (1/255)"
+                                : "mean abs error vs ground truth, silhouettes excluded (1/255)";
     chart.series = {"flat", "gouraud", "phong"};
+    if (image_scope) {
+        // The front by the chart's own error.
+        std::vector<SweepPoint> by_image = result->points;
+        for (SweepPoint& p : by_image) p.mean_error = p.image_error;
+        mark_pareto(by_image);
+        for (size_t i = 0; i < by_image.size(); ++i) result->points[i].pareto = by_image[i].pareto;
+    }
     for (const SweepPoint& p : result->points)
-        chart.points.push_back({p.median_ms, std::max(p.mean_error, 1e-3), int(p.config.shading),
-                                configuration_label(p.config), p.pareto});
+        chart.points.push_back({p.median_ms, std::max(image_scope ? p.image_error : p.mean_error, 1e-3),
+                                int(p.config.shading), configuration_label(p.config), p.pareto});
+    // --auto: the per-object choice at each tolerance, timed and measured as the grid is.
+    if (!autos.empty()) chart.series.push_back("auto, per object");
+    for (double e : autos) {
+        AutoQualityOptions aq;
+        aq.tolerance = e;
+        aq.image_scope = image_scope;
+        auto c = choose_quality(**renderer, *scene, aq);
+        if (!c) return check_validation((*renderer)->validation_messages(), report(c.error()));
+        Scene chosen = apply_choice(*scene, *c);
+        if (Status st = (*renderer)->prepare(chosen, Renderer::Target::rgba8); !st) return report(st.error());
+        std::vector<double> times;
+        for (int f = 0; f <= std::max(1, options.frames); ++f) {
+            if (auto img = (*renderer)->draw8(); !img) return report(img.error());
+            if (f > 0) times.push_back((*renderer)->stats().draw_ms); // the first paid the JIT
+        }
+        std::sort(times.begin(), times.end());
+        double ms = times[times.size() / 2];
+        ErrorSummary err = error_against_truth(c->image, result->truth, !image_scope, false);
+        char label[32];
+        std::snprintf(label, sizeof label, "auto %g", e);
+        chart.points.push_back({ms, std::max(err.mean, 1e-3), 3, label, false});
+        csv << "auto " << e << ",per-object,," << ms << "," << error_against_truth(c->image, result->truth, true, false).mean
+            << ",,,," << c->work << ",," << error_against_truth(c->image, result->truth, false, false).mean << "\n";
+        if (!quiet) std::printf("auto %g: %.2f ms, error %.3f/255 (%s)\n", e, ms, err.mean, c->reason.c_str());
+    }
     std::filesystem::path dir(*out);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);

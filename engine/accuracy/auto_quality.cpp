@@ -106,11 +106,94 @@ Plan plan_for(const ErrorModel& m, double lambda, double image_pixels) {
     return p;
 }
 
-// The cheapest plan whose predicted error is at most `target` (or the most accurate one).
+// The cheapest plan under `target` for fixed light options, exactly up to the error grid: a
+// multiple-choice knapsack over the objects by dynamic programming, each option's error rounded
+// up to a grid of target/kBuckets (so the plan's true predicted error is within the target).
+constexpr int kBuckets = 2000;
+bool knapsack(const ErrorModel& m, Plan& p, double target, double image_pixels) {
+    double budget = target;
+    for (size_t l = 0; l < m.lights.size(); ++l) budget -= m.lights[l].options[p.light_option[l]].error;
+    if (budget < 0) return false;
+    const double lights = lights_of(m, p), cell = std::max(budget, 1e-12) / kBuckets;
+    const double inf = 1e300;
+    std::vector<double> dp(kBuckets + 1, 0.0), next(kBuckets + 1);
+    for (size_t o = 0; o < m.objects.size(); ++o) {
+        const ObjectErrors& oe = m.objects[o];
+        std::fill(next.begin(), next.end(), inf);
+        for (size_t k = 0; k < oe.options.size(); ++k) {
+            const double w = object_work(oe, oe.options[k], lights, m.msaa);
+            const double cells = std::ceil(oe.options[k].error / cell - 1e-9);
+            if (cells > kBuckets) continue;
+            const int c = int(cells);
+            for (int b = c; b <= kBuckets; ++b) next[b] = std::min(next[b], dp[b - c] + w);
+        }
+        // dp[b]: the least work with error at most b cells (monotone in b).
+        for (int b = 1; b <= kBuckets; ++b) next[b] = std::min(next[b], next[b - 1]);
+        dp.swap(next);
+        if (dp[kBuckets] >= inf) return false;
+    }
+    // Walk back: at each object, find the option and the budget left that give dp's value.
+    int b = kBuckets;
+    std::vector<size_t> chosen(m.objects.size(), 0);
+    for (size_t o = m.objects.size(); o-- > 0;) {
+        const ObjectErrors& oe = m.objects[o];
+        // Recompute the previous layer's table (cheap for the few objects a scene has).
+        std::vector<double> prev(kBuckets + 1, 0.0), cur(kBuckets + 1);
+        for (size_t q = 0; q < o; ++q) {
+            std::fill(cur.begin(), cur.end(), inf);
+            for (size_t k = 0; k < m.objects[q].options.size(); ++k) {
+                const double w = object_work(m.objects[q], m.objects[q].options[k], lights, m.msaa);
+                const double cells = std::ceil(m.objects[q].options[k].error / cell - 1e-9);
+                if (cells > kBuckets) continue;
+                for (int x = int(cells); x <= kBuckets; ++x) cur[x] = std::min(cur[x], prev[x - int(cells)] + w);
+            }
+            for (int x = 1; x <= kBuckets; ++x) cur[x] = std::min(cur[x], cur[x - 1]);
+            prev.swap(cur);
+        }
+        double best = inf;
+        int best_cells = 0;
+        for (size_t k = 0; k < oe.options.size(); ++k) {
+            const double w = object_work(oe, oe.options[k], lights, m.msaa);
+            const double cells = std::ceil(oe.options[k].error / cell - 1e-9);
+            if (cells > b) continue;
+            if (prev[b - int(cells)] + w < best) {
+                best = prev[b - int(cells)] + w;
+                chosen[o] = k;
+                best_cells = int(cells);
+            }
+        }
+        b -= best_cells;
+    }
+    p.object_option = chosen;
+    evaluate(m, p, image_pixels);
+    return true;
+}
+
+// The cheapest plan whose predicted error is at most `target` (or the most accurate one): the
+// knapsack for every combination of the area lights' sample counts when there are few, else the
+// Lagrangian search (each option minimising work + lambda * error, lambda bisected).
 Plan cheapest_under(const ErrorModel& m, double target, double image_pixels, bool* met) {
     Plan hi = plan_for(m, 1e15, image_pixels);
     *met = hi.error <= target;
     if (!*met) return hi;
+    size_t combos = 1, options = 0;
+    for (const LightErrors& l : m.lights) combos *= l.options.size();
+    for (const ObjectErrors& o : m.objects) options += o.options.size();
+    if (combos <= 512 && double(combos) * double(options) * kBuckets * std::max<size_t>(m.objects.size(), 1) <= 4e8) {
+        Plan best = hi;
+        std::vector<size_t> idx(m.lights.size(), 0);
+        for (size_t c = 0; c < combos; ++c) {
+            size_t r = c;
+            for (size_t l = 0; l < m.lights.size(); ++l) {
+                idx[l] = r % m.lights[l].options.size();
+                r /= m.lights[l].options.size();
+            }
+            Plan p;
+            p.light_option = idx;
+            if (knapsack(m, p, target, image_pixels) && p.error <= target && p.work < best.work) best = p;
+        }
+        return best;
+    }
     Plan lo = plan_for(m, 0.0, image_pixels);
     if (lo.error <= target) return lo;
     double a = -6, b = 15; // log10 lambda
@@ -267,6 +350,7 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
         ++out.repairs;
     }
     if (out.measured > opt.tolerance) out.met = false;
+    out.model = m;
     out.verify_ms = ms_since(t_verify);
     out.choose_ms = ms_since(t0);
 

@@ -62,6 +62,7 @@ struct AutoQualityChoice {
     double predict_ms = 0, verify_ms = 0, choose_ms = 0;
     bool met = true;               // false: nothing met E; the most accurate choice is returned
     ImageF image;                  // the verified render (float, full size)
+    ErrorModel model;              // every option's prediction (for --json and for tests)
     std::string reason;            // lines for a person
 };
 

@@ -314,9 +314,16 @@ int run_render(const std::vector<std::string>& argv) {
         q["most_accurate_work"] = choice->most_accurate_work;
         q["repairs"] = choice->repairs;
         q["choose_ms"] = choice->choose_ms;
-        for (const ObjectChoice& c : choice->objects)
+        for (size_t i = 0; i < choice->objects.size(); ++i) {
+            const ObjectChoice& c = choice->objects[i];
+            nlohmann::ordered_json predicted = nlohmann::ordered_json::array();
+            for (const ObjectOption& o : choice->model.objects[i].options)
+                predicted.push_back({{"shading", shading_name(o.shading)}, {"level", o.level}, {"predicted", o.error},
+                                   {"points", o.points}, {"triangles", o.triangles}});
             q["objects"].push_back({{"name", c.name}, {"shading", shading_name(c.shading)}, {"level", c.level},
-                                    {"predicted", c.predicted}, {"measured", c.measured}, {"why", c.why}});
+                                    {"predicted", c.predicted}, {"measured", c.measured}, {"why", c.why},
+                                    {"pixels", choice->model.objects[i].pixels}, {"options", predicted}});
+        }
         for (const LightChoice& l : choice->lights)
             q["lights"].push_back({{"light", l.light}, {"samples", l.samples}, {"predicted", l.predicted}});
         summary["quality"] = q;

@@ -216,9 +216,17 @@ TEST_F(Cli, QualityAutoSaysWhatItChoseAndWhy) {
     CliRun r = run_cli("render " + test::source_path("scenes/lecture/specular_highlight.json") + " -o " + out.string() +
                        " --size 96x96 --quality auto --tolerance 2");
     EXPECT_EQ(r.code, 0) << r.out;
-    EXPECT_NE(r.out.find("quality auto: chose"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("tolerance 2.000/255"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("quality auto: met:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("tolerance 2.000, image scope"), std::string::npos) << r.out;
+    // Per object: what it chose, the predicted and measured error, and why.
+    EXPECT_NE(r.out.find("objects[0]: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("predicted "), std::string::npos) << r.out;
     EXPECT_TRUE(fs::exists(out));
+    CliRun bad = run_cli("render " + test::source_path("scenes/lecture/specular_highlight.json") + " -o " +
+                         (dir / "bad.png").string() + " --quality auto --tolerance-scope edges");
+    EXPECT_EQ(bad.code, 2) << bad.out;
+    EXPECT_NE(bad.out.find("--tolerance-scope: expected image | interior, got 'edges'"), std::string::npos) << bad.out;
+    EXPECT_FALSE(fs::exists(dir / "bad.png"));
 }
 
 TEST_F(Cli, ErrorFlagReportsTheErrorAgainstTheTruth) {

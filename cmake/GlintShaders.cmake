@@ -6,6 +6,9 @@
 # "ERROR: file:line: message". The generated header <glint_spirv/NAME.h> declares
 #   extern const uint32_t NAME_spv[]; extern const size_t NAME_spv_size;  (size in bytes)
 # where NAME is the file name with '.' replaced by '_' and without ".glsl".
+# The target is an OBJECT library: its objects are compiled into the glint archive itself
+# (engine/CMakeLists.txt), so an installed glint needs no second library and exports no
+# glint_shaders target.
 function(glint_add_shaders)
   cmake_parse_arguments(ARG "" "TARGET" "SOURCES;INCLUDES" ${ARGN})
   set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -40,6 +43,6 @@ function(glint_add_shaders)
     configure_file(${out_dir}/glint_spirv/${var}.h.in ${out_dir}/glint_spirv/${var}.h COPYONLY)
     list(APPEND generated ${cpp})
   endforeach()
-  add_library(${ARG_TARGET} STATIC ${generated})
+  add_library(${ARG_TARGET} OBJECT ${generated})
   target_include_directories(${ARG_TARGET} PUBLIC ${out_dir})
 endfunction()

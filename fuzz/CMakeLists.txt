@@ -5,9 +5,8 @@
 file(GLOB GLINT_FUZZ_TARGET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/targets/*.cpp)
 add_library(glint_fuzz_targets STATIC ${GLINT_FUZZ_TARGET_SOURCES} scratch.cpp
             ${PROJECT_SOURCE_DIR}/engine/cli/args.cpp)
-target_include_directories(glint_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                           PRIVATE ${PROJECT_SOURCE_DIR}/engine)
-target_link_libraries(glint_fuzz_targets PUBLIC glint)
+target_include_directories(glint_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glint_fuzz_targets PUBLIC glint_internal)
 glint_warnings(glint_fuzz_targets)
 
 if(GLINT_FUZZ)

@@ -16,8 +16,8 @@
 // Nothing here throws or prints; every outcome is a value in Comparison.
 #pragma once
 
-#include "metrics/diff_policy.h"
-#include "metrics/metrics.h"
+#include <glint/diff_policy.h>
+#include <glint/metrics.h>
 
 #include <glint/image.h>
 #include <glint/result.h>

@@ -5,7 +5,7 @@
 
 #include <glint/compare.h>
 
-#include "report/html_report.h"
+#include <glint/html_report.h>
 
 #include <string>
 #include <vector>

@@ -25,7 +25,7 @@ int run_info(const std::vector<std::string>& argv) {
     }
     DeviceOptions options;
     options.device = args->get("--device").value_or("");
-    auto devices = vk::list_devices(options);
+    auto devices = list_devices(options); // <glint/device.h>, the public list
     if (!devices) return report(devices.error());
     uint32_t loader = 0;
     const bool have_loader = vkEnumerateInstanceVersion(&loader) == VK_SUCCESS;

@@ -16,7 +16,14 @@ bool is_model_file(const std::filesystem::path& p) {
 
 Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptions& options,
                               std::vector<std::string>* warnings) {
-    if (!is_model_file(path)) return load_scene(path, options);
+    if (!is_model_file(path)) {
+        std::string e = path.extension().string();
+        for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (e != ".json")
+            return input_error(path.string() + ": unknown file type " + (e.empty() ? "(no extension)" : path.extension().string()) +
+                               " (expected .json, .gltf, .glb, .obj)");
+        return load_scene(path, options);
+    }
     auto model = load_model(path);
     if (!model) return model.error();
     if (warnings) warnings->insert(warnings->end(), model->warnings.begin(), model->warnings.end());
@@ -30,6 +37,13 @@ Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptio
     r.flat_convention = d.flat_convention;
     r.clamp_vertex_colors = d.clamp_vertex_colors;
     return scene;
+}
+
+Result<Scene> load_scene_file(const std::filesystem::path& path, const SceneFileOptions& options,
+                              std::vector<std::string>* warnings) {
+    LoadOptions load;
+    load.compat = options.compat;
+    return load_scene_file(path, load, warnings);
 }
 
 } // namespace glint

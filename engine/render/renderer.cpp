@@ -1,6 +1,7 @@
 // Frame orchestration: scene -> frame data -> buffers -> pipeline (by variant key) -> draw ->
 // readback. The one big file of the engine; everything it calls is a thin helper.
 #include <glint/renderer.h>
+#include <glint/scene_validation.h>
 
 #include "render/frame_data.h"
 #include "render/light_tiles.h"
@@ -537,10 +538,18 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& option
 }
 
 Status Renderer::prepare(const Scene& scene, Target target) {
+    // A scene built in code is held to the loader's rules (a bad material index would render black).
+    if (Status s = validate_scene(scene); !s) return s;
     try {
+        if (scene.materials.empty()) { // as a loaded scene without materials: the default one
+            Scene with_default = scene;
+            with_default.materials.push_back(default_material());
+            return impl_->prepare(with_default, target);
+        }
         return impl_->prepare(scene, target);
     } catch (const vk::AllocationError& e) {
-        return runtime_error(e.message); // resource_budget.h refuses what is known to be too big; this is the rest
+        // resource_budget.h refuses what is known to be too big; this is the rest
+        return runtime_error(e.message, ErrorDomain::vulkan);
     }
 }
 

@@ -128,7 +128,7 @@ Result<VkInstance> make_instance(bool validation) {
                                  [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
         if (!found)
             return runtime_error(std::string("validation was requested but ") + kValidationLayer +
-                                 " is not installed (Debian: vulkan-validationlayers)");
+                                 " is not installed (Debian: vulkan-validationlayers)", ErrorDomain::vulkan);
     }
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "glint";
@@ -145,8 +145,8 @@ Result<VkInstance> make_instance(bool validation) {
     VkInstance instance = VK_NULL_HANDLE;
     VkResult r = vkCreateInstance(&ci, nullptr, &instance);
     if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
-        return runtime_error("no Vulkan 1.3 driver is installed (Debian: mesa-vulkan-drivers provides lavapipe)");
-    if (r != VK_SUCCESS) return runtime_error(std::string("vkCreateInstance failed: ") + result_name(r));
+        return runtime_error("no Vulkan 1.3 driver is installed (Debian: mesa-vulkan-drivers provides lavapipe)", ErrorDomain::vulkan);
+    if (r != VK_SUCCESS) return runtime_error(std::string("vkCreateInstance failed: ") + result_name(r), ErrorDomain::vulkan);
     return instance;
 }
 
@@ -160,7 +160,7 @@ std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
 
 // Picks a device per options; fills every DeviceInfo's `rejected` with a reason.
 Result<uint32_t> choose(std::vector<DeviceInfo>& infos, const std::string& wanted) {
-    if (infos.empty()) return runtime_error("no Vulkan device found (Debian: mesa-vulkan-drivers provides lavapipe)");
+    if (infos.empty()) return runtime_error("no Vulkan device found (Debian: mesa-vulkan-drivers provides lavapipe)", ErrorDomain::device);
     std::string reasons;
     auto list_reasons = [&] {
         std::string s;
@@ -180,7 +180,7 @@ Result<uint32_t> choose(std::vector<DeviceInfo>& infos, const std::string& wante
             }
             if (d.rejected.empty() && best < 0) best = int(d.index);
         }
-        if (best < 0) return input_error("--device " + wanted + ": no usable device matches:" + list_reasons());
+        if (best < 0) return input_error("--device " + wanted + ": no usable device matches:" + list_reasons(), ErrorDomain::device);
     } else {
         // CPU first (deterministic images), then discrete, integrated, virtual and other GPUs.
         int best_rank = 1 << 30;
@@ -189,7 +189,7 @@ Result<uint32_t> choose(std::vector<DeviceInfo>& infos, const std::string& wante
             int rank = d.type == "cpu" ? 0 : d.type == "discrete-gpu" ? 1 : d.type == "integrated-gpu" ? 2 : 3;
             if (rank < best_rank) best_rank = rank, best = int(d.index);
         }
-        if (best < 0) return runtime_error("no usable Vulkan device:" + list_reasons());
+        if (best < 0) return runtime_error("no usable Vulkan device:" + list_reasons(), ErrorDomain::device);
         for (DeviceInfo& d : infos)
             if (d.rejected.empty() && int(d.index) != best) d.rejected = "usable, but " + infos[best].name + " is preferred";
     }
@@ -283,7 +283,7 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
         mi.pUserData = ctx.get();
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(ctx->instance, "vkCreateDebugUtilsMessengerEXT"));
-        if (!create) return runtime_error("VK_EXT_debug_utils is not available with validation");
+        if (!create) return runtime_error("VK_EXT_debug_utils is not available with validation", ErrorDomain::vulkan);
         VK_CHECK(create(ctx->instance, &mi, nullptr, &ctx->messenger));
     }
 
@@ -320,7 +320,7 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
     di.queueCreateInfoCount = 1;
     di.pQueueCreateInfos = &qi;
     VkResult r = vkCreateDevice(ctx->physical, &di, nullptr, &ctx->device);
-    if (r != VK_SUCCESS) return runtime_error("cannot create a Vulkan device on " + ctx->info.name + ": " + result_name(r));
+    if (r != VK_SUCCESS) return runtime_error("cannot create a Vulkan device on " + ctx->info.name + ": " + result_name(r), ErrorDomain::vulkan);
     vkGetDeviceQueue(ctx->device, ctx->queue_family, 0, &ctx->queue);
     ctx->device_ms = ms(t2, Clock::now());
     pin_driver_modules_for_sanitizers();
@@ -359,3 +359,9 @@ void submit_and_wait_impl(Context& ctx, void (*record)(VkCommandBuffer, void*), 
 }
 
 } // namespace glint::vk
+
+namespace glint {
+
+Result<std::vector<DeviceInfo>> list_devices(const DeviceOptions& options) { return vk::list_devices(options); }
+
+} // namespace glint

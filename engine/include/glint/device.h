@@ -43,4 +43,10 @@ struct DeviceInfo {
     bool chosen = false;
 };
 
+// Every Vulkan device the loader reports, in `glint info`'s order, each with why glint would
+// reject it (DeviceInfo::rejected, empty when usable) and which one `options` would choose
+// (DeviceInfo::chosen). Fails (ErrorDomain::vulkan or device) only when Vulkan itself cannot
+// start or reports no device; an unusable device is an entry, not an error.
+Result<std::vector<DeviceInfo>> list_devices(const DeviceOptions& options = {});
+
 } // namespace glint

@@ -18,14 +18,42 @@ enum class ErrorKind {
     runtime,  // the environment failed: no device, I/O error (CLI exit code 70; 73 for an output)
 };
 
+// Where a failure comes from, for a program that reacts to it (retry on another device, report a
+// bad asset, ...) rather than only printing the message; vk-bootstrap's error codes in spirit.
+enum class ErrorDomain {
+    input_file, // a scene, model, image or gallery file is missing, unreadable or malformed
+    scene,      // a Scene (loaded or built in code) breaks a rule: validate_scene() (<glint/scene_validation.h>)
+    device,     // no usable Vulkan device, or the device cannot do what the scene asks
+    vulkan,     // the Vulkan loader, instance or an allocation failed
+    io,         // writing an output file failed
+};
+
 struct Error {
     ErrorKind kind = ErrorKind::input;
     // Complete sentence for a person: names the file, the JSON path or flag, what was expected.
     std::string message;
+    ErrorDomain domain = ErrorDomain::input_file;
 };
 
-inline Error input_error(std::string message) { return {ErrorKind::input, std::move(message)}; }
-inline Error runtime_error(std::string message) { return {ErrorKind::runtime, std::move(message)}; }
+// Input errors default to the input-file domain and runtime errors to I/O; the device, Vulkan and
+// scene-validation paths name theirs.
+inline Error input_error(std::string message, ErrorDomain domain = ErrorDomain::input_file) {
+    return {ErrorKind::input, std::move(message), domain};
+}
+inline Error runtime_error(std::string message, ErrorDomain domain = ErrorDomain::io) {
+    return {ErrorKind::runtime, std::move(message), domain};
+}
+// The domain's name, e.g. "scene" (for logs and JSON).
+inline const char* to_string(ErrorDomain domain) {
+    switch (domain) {
+    case ErrorDomain::input_file: return "input-file";
+    case ErrorDomain::scene: return "scene";
+    case ErrorDomain::device: return "device";
+    case ErrorDomain::vulkan: return "vulkan";
+    case ErrorDomain::io: return "io";
+    }
+    return "?";
+}
 
 template <class T>
 class [[nodiscard]] Result {

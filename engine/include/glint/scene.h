@@ -59,13 +59,14 @@ struct RenderSettings {
     double light_cutoff = 0.0;
 };
 
+// Defaults are a scene file's (io/scene_defaults.h, glint's own mode): ka = kd, shininess 32.
 struct Material {
     std::string name;
-    dvec3 ka{0.2};
+    dvec3 ka{0.8};
     dvec3 kd{0.8};
     dvec3 ks{0.0};
     dvec3 ke{0.0};     // emission, added as is
-    double shininess = 0;
+    double shininess = 32;
 };
 
 enum class LightType : uint8_t { directional, point, spot, area };
@@ -99,7 +100,7 @@ struct Light {
     dvec3 u{1, 0, 0}; // rect: full edge vector; disk: radius vector; line: full segment vector
     dvec3 v{0, 0, 1}; // rect: full edge vector; disk: second radius vector; line: unused
     int samples_u = 4; // line: the sample count; disk and low-discrepancy: samples_u*samples_v
-    int samples_v = 1;
+    int samples_v = 4; // (4x4: a scene file's default for a rect)
     SamplePattern pattern = SamplePattern::grid;
 };
 
@@ -160,7 +161,7 @@ struct Scene {
     std::filesystem::path source;   // file it came from (for messages); may be empty
     Camera camera;
     RenderSettings render;
-    dvec3 global_ambient{0.2};
+    dvec3 global_ambient{0.05};     // a scene file's default (0.2 with --compat gl)
     std::vector<Material> materials; // never empty after loading (a default material is added)
     std::vector<Object> objects;
     std::vector<Light> lights;

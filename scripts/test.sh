@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
 # Builds and runs the whole test suite twice: a Release build with warnings as errors, and an
 # ASan+UBSan build. Every test runs with VK_LAYER_KHRONOS_validation (see tests/CMakeLists.txt).
-# Then builds the libFuzzer targets (clang 14) and runs each for a bounded time on top of its
-# seeds, the hostile corpus and the regression files (docs/fuzzing.md).
+# Between the two, tests/embed (an external project) embeds glint both ways the README shows:
+# find_package after `cmake --install` of the Release build, and add_subdirectory. Then builds
+# the libFuzzer targets (clang 14) and runs each for a bounded time on top of its seeds, the
+# hostile corpus and the regression files (docs/fuzzing.md).
+# Build cost is kept down by building each program only where it is tested: no benchmarks in the
+# ASan build, no CLI or benchmarks in the fuzz build, only the library in the add_subdirectory
+# embed build (unoptimised: it checks the build and the API, not speed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -43,7 +48,21 @@ install_missing "the CI recipe checks" python3-yaml shellcheck
 scripts/setup.sh build-ci -DGLINT_WERROR=ON
 ctest --test-dir build-ci --output-on-failure -j "$jobs"
 
-scripts/setup.sh build-asan -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# Embedding, both ways; each renders a scene to a PNG and checks it (tests/embed/main.cpp).
+embed_scene=$PWD/scenes/bench_sphere.json
+rm -rf build-ci/embed-prefix build-ci/embed-package build-ci/embed-subdirectory
+cmake --install build-ci --prefix build-ci/embed-prefix >/dev/null
+cmake -S tests/embed -B build-ci/embed-package -G Ninja -DCMAKE_BUILD_TYPE=Release -DGLINT_EMBED=package \
+  -DCMAKE_PREFIX_PATH="$PWD/build-ci/embed-prefix"
+cmake --build build-ci/embed-package
+build-ci/embed-package/embed_render "$embed_scene" build-ci/embed-package/out.png
+cmake -S tests/embed -B build-ci/embed-subdirectory -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-g0 \
+  -DGLINT_EMBED=subdirectory -DGLINT_SOURCE="$PWD"
+cmake --build build-ci/embed-subdirectory
+build-ci/embed-subdirectory/embed_render "$embed_scene" build-ci/embed-subdirectory/out.png
+
+scripts/setup.sh build-asan -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DGLINT_BUILD_BENCH=OFF
 # Leak checking covers glint's own allocations; the driver's one-time allocations that live until
 # exit are listed in tests/lsan.supp.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
@@ -53,5 +72,5 @@ UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 # Fuzzing: every target for FUZZ_SECONDS (default 15) on top of the committed corpora. A finding
 # fails the run and leaves the input in build-fuzz/fuzz-artifacts/.
 CC=clang-14 CXX=clang++-14 scripts/setup.sh build-fuzz -DGLINT_FUZZ=ON -DGLINT_BUILD_TESTS=OFF \
-  -DGLINT_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  -DGLINT_BUILD_BENCH=OFF -DGLINT_BUILD_CLI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
 scripts/fuzz.sh build-fuzz "-max_total_time=${FUZZ_SECONDS:-15}"

@@ -1,0 +1,102 @@
+// An embedder's program: only <glint/...> headers. Renders a scene file to a PNG, reads it back
+// and checks it is not empty and not all black; then checks that a scene built in code is
+// validated like a loaded one, and that glint left this program's glm settings alone.
+//   embed_render SCENE.json OUT.png
+#include <glint/compare.h>
+#include <glint/compare_report.h>
+#include <glint/device.h>
+#include <glint/heap.h>
+#include <glint/image.h>
+#include <glint/image_io.h>
+#include <glint/renderer.h>
+#include <glint/result.h>
+#include <glint/scene.h>
+#include <glint/scene_file.h>
+#include <glint/scene_validation.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
+
+namespace {
+
+int fail(const char* what, const glint::Error& e) {
+    std::fprintf(stderr, "embed: %s: [%s] %s\n", what, glint::to_string(e.domain), e.message.c_str());
+    return 1;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: embed_render SCENE OUT.png\n");
+        return 2;
+    }
+    // glint must not have changed this program's clip-space convention: OpenGL's [-1, 1] depth
+    // (no GLM_FORCE_DEPTH_ZERO_TO_ONE reaches an embedder), so the near plane maps to -1.
+    const glm::dmat4 p = glm::perspective(1.0, 1.0, 1.0, 10.0);
+    const glm::dvec4 near_point = p * glm::dvec4(0, 0, -1, 1);
+    if (std::abs(near_point.z / near_point.w + 1.0) > 1e-9) {
+        std::fprintf(stderr, "embed: glm::perspective maps near to %g, not -1\n", near_point.z / near_point.w);
+        return 1;
+    }
+
+    auto devices = glint::list_devices();
+    if (!devices) return fail("list_devices", devices.error());
+    int usable = 0;
+    for (const glint::DeviceInfo& d : *devices) usable += d.rejected.empty();
+    if (usable == 0) {
+        std::fprintf(stderr, "embed: no usable device among %zu\n", devices->size());
+        return 1;
+    }
+
+    auto scene = glint::load_scene_file(argv[1]);
+    if (!scene) return fail("load_scene_file", scene.error());
+    scene->render.width = 96;
+    scene->render.height = 64;
+    auto renderer = glint::Renderer::create({});
+    if (!renderer) return fail("Renderer::create", renderer.error());
+    auto image = renderer.value()->render(*scene);
+    if (!image) return fail("render", image.error());
+    if (glint::Status s = glint::write_image(argv[2], *image); !s) return fail("write_image", s.error());
+
+    auto back = glint::read_image(argv[2]);
+    if (!back) return fail("read_image", back.error());
+    if (back->width != 96 || back->height != 64) {
+        std::fprintf(stderr, "embed: %s is %dx%d, not 96x64\n", argv[2], back->width, back->height);
+        return 1;
+    }
+    size_t lit = 0;
+    for (int y = 0; y < back->height; ++y)
+        for (int x = 0; x < back->width; ++x) {
+            const float* px = back->at(x, y);
+            lit += (px[0] + px[1] + px[2]) > 0.05f;
+        }
+    if (lit < size_t(back->width * back->height) / 20) {
+        std::fprintf(stderr, "embed: %s is (nearly) black: %zu lit pixels\n", argv[2], lit);
+        return 1;
+    }
+
+    // A scene built in code: no materials is fine (the default material), material 7 is refused.
+    glint::Scene built;
+    built.render.width = 32;
+    built.render.height = 32;
+    built.objects.push_back({"ball", glint::SphereShape{}, glm::dmat4(1.0), 0});
+    built.lights.push_back({});
+    built.lights.back().position = {2, 2, 4};
+    auto ok = renderer.value()->render(built);
+    if (!ok) return fail("render of a scene built in code", ok.error());
+    if (ok->at(16, 16)[0] == 0) {
+        std::fprintf(stderr, "embed: the default material rendered black\n");
+        return 1;
+    }
+    built.objects[0].material = 7;
+    auto refused = renderer.value()->render(built);
+    if (refused || refused.error().domain != glint::ErrorDomain::scene ||
+        refused.error().message.find("objects[0].material") == std::string::npos) {
+        std::fprintf(stderr, "embed: material 7 was not refused as a scene error\n");
+        return 1;
+    }
+    std::printf("embed: %s: %zu of %d pixels lit, written to %s\n", argv[1], lit, back->width * back->height, argv[2]);
+    return 0;
+}

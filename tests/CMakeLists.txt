@@ -2,10 +2,6 @@ file(GLOB GLINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(glint_tests ${GLINT_TEST_SOURCES})
 target_link_libraries(glint_tests PRIVATE glint_internal glint_fuzz_targets GTest::gtest GTest::gtest_main
                       PNG::PNG OpenEXR::OpenEXR)
-# The headers nearly every test file parses (GoogleTest alone is most of a small test's compile
-# time), parsed once (CI builds this program twice: Release and ASan).
-target_precompile_headers(glint_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <glm/glm.hpp>
-                          <filesystem> <string> <vector>)
 target_compile_definitions(glint_tests PRIVATE
   GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -25,17 +26,39 @@ TEST(PublicApi, LoadSceneFileRefusesAnUnknownFileTypeByName) {
     EXPECT_EQ(scene.error().domain, ErrorDomain::input_file);
 }
 
-TEST(PublicApi, EveryLectureSceneAndTheShowcasePassValidation) {
-    std::vector<fs::path> files{test::source_path("scenes/showcase.json"), test::source_path("scenes/many_lights.json")};
-    for (const auto& e : fs::directory_iterator(test::source_path("scenes/lecture")))
-        if (e.path().extension() == ".json") files.push_back(e.path());
-    ASSERT_GT(files.size(), 10u);
-    for (const fs::path& f : files) {
-        auto scene = load_scene_file(f);
-        ASSERT_TRUE(scene.ok()) << scene.error().message;
+namespace {
+bool is_scene_file(const fs::path& p) {
+    const std::string e = p.extension().string();
+    return e == ".json" || e == ".gltf" || e == ".glb" || e == ".obj";
+}
+} // namespace
+
+// validate_scene (which Renderer::prepare calls) must accept everything the loaders accept, or a
+// file the CLI loads would then be refused at render time: every scene and model in scenes/ and
+// tests/data (glTF punctual lights included) loads and validates, and every hostile file either is
+// refused by its loader or validates too.
+TEST(PublicApi, EverySceneTheLoadersAcceptPassesValidation) {
+    size_t checked = 0;
+    for (const char* dir : {"scenes", "tests/data/gltf", "tests/data/obj"})
+        for (const auto& e : fs::recursive_directory_iterator(test::source_path(dir))) {
+            if (!e.is_regular_file() || !is_scene_file(e.path()) || e.path().filename() == "gallery.json") continue;
+            auto scene = load_scene_file(e.path());
+            ASSERT_TRUE(scene.ok()) << scene.error().message;
+            Status s = validate_scene(*scene);
+            EXPECT_TRUE(s.ok()) << e.path() << ": " << (s.ok() ? "" : s.error().message);
+            ++checked;
+        }
+    EXPECT_GT(checked, 30u);
+    size_t hostile_loaded = 0;
+    for (const auto& e : fs::recursive_directory_iterator(test::source_path("tests/data/hostile"))) {
+        if (!e.is_regular_file() || !is_scene_file(e.path()) || e.path().parent_path().filename() == "gallery") continue;
+        auto scene = load_scene_file(e.path());
+        if (!scene.ok()) continue;
+        ++hostile_loaded;
         Status s = validate_scene(*scene);
-        EXPECT_TRUE(s.ok()) << f << ": " << (s.ok() ? "" : s.error().message);
+        EXPECT_TRUE(s.ok()) << e.path() << ": " << (s.ok() ? "" : s.error().message);
     }
+    std::printf("%zu scenes and models validated, and %zu hostile files that load\n", checked, hostile_loaded);
 }
 
 TEST(PublicApi, ValidateSceneRefusesWhatAFileCouldNotSay) {
@@ -67,6 +90,16 @@ TEST(PublicApi, ValidateSceneRefusesWhatAFileCouldNotSay) {
     s = validate_scene(scene);
     ASSERT_FALSE(s.ok());
     EXPECT_NE(s.error().message.find("lights[0].cutoff_deg"), std::string::npos) << s.error().message;
+    // A directional light ignores attenuation (glTF's keep the struct's value, code may zero it).
+    Light sun;
+    sun.type = LightType::directional;
+    sun.attenuation = dvec3(0);
+    scene.lights = {sun};
+    EXPECT_TRUE(validate_scene(scene).ok());
+    scene.lights[0].type = LightType::point;
+    s = validate_scene(scene);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().message, "lights[0].attenuation: must be >= 0 and not all 0, got [0, 0, 0]");
 }
 
 // What a scene file gets for what it leaves out is what the structs hold.
@@ -74,7 +107,7 @@ TEST(PublicApi, StructDefaultsAreTheSceneFileDefaults) {
     auto dir = test::fresh_test_dir("public_api.");
     const fs::path file = dir / "defaults.json";
     std::ofstream(file) << R"({"materials": {"m": {}}, "objects": [{"shape": {"type": "sphere"}, "material": "m"}],
-                              "lights": [{"type": "area"}]})";
+                              "lights": [{"type": "area", "center": [0, 2, 0], "u": [1, 0, 0], "v": [0, 0, 1]}]})";
     auto loaded = load_scene_file(file);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     const Scene code;
@@ -106,7 +139,9 @@ TEST(PublicApi, WriteImagePicksTheFormatByExtensionAndRefusesOthers) {
         ASSERT_TRUE(back.ok()) << back.error().message;
         ASSERT_EQ(back->width, 3);
         for (size_t i = 0; i < image.rgba.size(); ++i)
-            if (i % 4 != 3) EXPECT_NEAR(back->rgba[i], image.rgba[i] / 255.0f, 1e-6f) << name << " " << i;
+            if (i % 4 != 3) {
+                EXPECT_NEAR(back->rgba[i], image.rgba[i] / 255.0f, 1e-6f) << name << " " << i;
+            }
     }
     Status bad = write_image(dir / "a.bmp", image);
     ASSERT_FALSE(bad.ok());

@@ -153,9 +153,13 @@ Status check_light(const Light& l, const std::string& p) {
     if (!finite(l.position)) return bad(p + ".position", "must be finite, got " + vec(l.position));
     if ((l.type == LightType::directional || l.type == LightType::spot) && (!finite(l.direction) || glm::length(l.direction) == 0))
         return bad(p + ".direction", "must be a non-zero vector, got " + vec(l.direction));
-    if (!non_negative(l.attenuation) || l.attenuation == dvec3(0))
-        return bad(p + ".attenuation", "must be >= 0 and not all 0, got " + vec(l.attenuation));
-    if (!(l.range >= 0) || !std::isfinite(l.range)) return bad(p + ".range", "must be >= 0, got " + num(l.range));
+    // Attenuation and range shape point, spot and area lights; a directional light ignores them
+    // (a scene file refuses them there, a glTF directional light keeps the struct's values).
+    if (l.type != LightType::directional) {
+        if (!non_negative(l.attenuation) || l.attenuation == dvec3(0))
+            return bad(p + ".attenuation", "must be >= 0 and not all 0, got " + vec(l.attenuation));
+        if (!(l.range >= 0) || !std::isfinite(l.range)) return bad(p + ".range", "must be >= 0, got " + num(l.range));
+    }
     if (l.type == LightType::spot) {
         if (!((l.cutoff_deg >= 0 && l.cutoff_deg <= 90) || l.cutoff_deg == 180))
             return bad(p + ".cutoff_deg", "must be in [0, 90] or 180, got " + num(l.cutoff_deg));

@@ -3,7 +3,6 @@
 #include "io/scene_file.h"
 #include "io/sha256.h"
 
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -141,14 +140,6 @@ Result<std::string> read_stdin() {
     return text;
 }
 
-Status check_scene_extension(const std::filesystem::path& path) {
-    std::string e = path.extension().string();
-    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (e == ".json" || e == ".gltf" || e == ".glb" || e == ".obj") return Ok{};
-    return input_error(path.string() + ": unknown file type " + (e.empty() ? "(no extension)" : e) +
-                       " (expected .json, .gltf, .glb, .obj)");
-}
-
 // The digest of a file's bytes; empty when it cannot be read (the loader has read it already,
 // so this only misses a file that changed in between).
 std::string file_sha256(const std::filesystem::path& path) {
@@ -178,7 +169,6 @@ Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, b
         scene = parse_scene(*text, "<stdin>", std::filesystem::current_path(ec), load);
         if (sha256) *sha256 = sha256_hex(text->data(), text->size());
     } else {
-        if (Status s = check_scene_extension(path); !s) return s.error();
         scene = load_scene_file(path, load, &warnings);
         if (scene && sha256) *sha256 = file_sha256(path);
     }

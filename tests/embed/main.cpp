@@ -16,7 +16,21 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <string>
+
+// The boundary, checked by the compiler: glint::glint's usage requirements put no glint-internal
+// folder on this program's include path (engine/'s rooms, shaders/, the generated SPIR-V headers)
+// and define no GLM_FORCE_* setting that would change this program's own glm.
+#if __has_include(<io/scene_file.h>) || __has_include(<vk/context.h>) || __has_include(<render/frame_data.h>) || \
+    __has_include(<glint_shared.h>) || __has_include(<glint_spirv/phong_frag.h>)
+#error "glint::glint exposes an internal include folder"
+#endif
+#if defined(GLM_FORCE_DEPTH_ZERO_TO_ONE) || defined(GLM_FORCE_RADIANS) || defined(GLM_FORCE_LEFT_HANDED) || \
+    defined(GLM_FORCE_INTRINSICS) || defined(GLM_FORCE_PRECISION_HIGHP_DOUBLE) || defined(GLM_FORCE_SWIZZLE)
+#error "glint::glint defines a GLM_FORCE_* setting for its embedder"
+#endif
 
 namespace {
 

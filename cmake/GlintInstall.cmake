@@ -15,9 +15,8 @@ include(CMakePackageConfigHelpers)
 set(GLINT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
 set(GLINT_INSTALL_SHADERDIR ${CMAKE_INSTALL_DATADIR}/glint/shaders)
 
-install(TARGETS glint EXPORT glintTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# (The include folder is glint's INSTALL_INTERFACE include directory, engine/CMakeLists.txt.)
+install(TARGETS glint EXPORT glintTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl ${PROJECT_SOURCE_DIR}/shaders/glint_shared.h

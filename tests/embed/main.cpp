@@ -1,5 +1,5 @@
 // An embedder's program: only <glint/...> headers. Renders a scene file to a PNG, reads it back
-// and checks it is not empty and not all black; then checks that a scene built in code is
+// and checks that objects cover part of it; then checks that a scene built in code is
 // validated like a loaded one, and that glint left this program's glm settings alone.
 //   embed_render SCENE.json OUT.png
 #include <glint/compare.h>
@@ -68,7 +68,9 @@ int main(int argc, char** argv) {
     if (!scene) return fail("load_scene_file", scene.error());
     scene->render.width = 96;
     scene->render.height = 64;
-    auto renderer = glint::Renderer::create({});
+    glint::RendererOptions options;
+    options.device.validation = true; // as every glint test: a validation message fails this one
+    auto renderer = glint::Renderer::create(options);
     if (!renderer) return fail("Renderer::create", renderer.error());
     auto image = renderer.value()->render(*scene);
     if (!image) return fail("render", image.error());
@@ -84,10 +86,11 @@ int main(int argc, char** argv) {
     for (int y = 0; y < back->height; ++y)
         for (int x = 0; x < back->width; ++x) {
             const float* px = back->at(x, y);
-            lit += (px[0] + px[1] + px[2]) > 0.05f;
+            const glint::dvec3& bg = scene->render.background; // drawn where no object is
+            lit += std::abs(px[0] - bg.x) + std::abs(px[1] - bg.y) + std::abs(px[2] - bg.z) > 0.05;
         }
     if (lit < size_t(back->width * back->height) / 20) {
-        std::fprintf(stderr, "embed: %s is (nearly) black: %zu lit pixels\n", argv[2], lit);
+        std::fprintf(stderr, "embed: %s shows (nearly) only the background: %zu object pixels\n", argv[2], lit);
         return 1;
     }
 
@@ -95,7 +98,10 @@ int main(int argc, char** argv) {
     glint::Scene built;
     built.render.width = 32;
     built.render.height = 32;
-    built.objects.push_back({"ball", glint::SphereShape{}, glm::dmat4(1.0), 0});
+    glint::Object ball;
+    ball.name = "ball";
+    ball.shape = glint::SphereShape{};
+    built.objects.push_back(ball);
     built.lights.push_back({});
     built.lights.back().position = {2, 2, 4};
     auto ok = renderer.value()->render(built);
@@ -111,6 +117,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "embed: material 7 was not refused as a scene error\n");
         return 1;
     }
-    std::printf("embed: %s: %zu of %d pixels lit, written to %s\n", argv[1], lit, back->width * back->height, argv[2]);
+    if (const uint32_t n = renderer.value()->validation_messages(); n != 0) {
+        std::fprintf(stderr, "embed: %u Vulkan validation messages\n", n);
+        return 1;
+    }
+    std::printf("embed: %s: %zu of %d pixels show an object, written to %s\n", argv[1], lit, back->width * back->height, argv[2]);
     return 0;
 }

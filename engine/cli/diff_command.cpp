@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/diff_flags.h"
 
+#include "io/file_extension.h"
 #include "io/image_io.h"
 #include "io/provenance.h"
 #include "report/heatmap.h"
@@ -114,8 +115,7 @@ std::set<std::string> list_images(const fs::path& root) {
     std::error_code ec;
     for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
         if (!it->is_regular_file(ec)) continue;
-        std::string ext = it->path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+        const std::string ext = lower_extension(it->path());
         if (ext == ".png" || ext == ".exr" || ext == ".pfm") names.insert(fs::relative(it->path(), root, ec).generic_string());
     }
     return names;

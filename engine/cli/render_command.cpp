@@ -5,6 +5,7 @@
 
 #include "accuracy/auto_quality.h"
 #include "accuracy/sweep.h"
+#include "io/file_extension.h"
 #include "io/image_io.h"
 #include "io/output_file.h"
 #include "io/provenance.h"
@@ -208,9 +209,7 @@ int run_render(const std::vector<std::string>& argv) {
         return report_usage(input_error("glint render: nothing to write: give -o OUT.png (or .exr, .pfm, -) and/or "
                                         "--float OUT.pfm"));
     if (reference) {
-        std::string e = std::filesystem::path(*reference).extension().string();
-        for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-        if (e != ".png") return report_usage(input_error("--reference " + *reference + ": expected a .png file name"));
+        if (lower_extension(*reference) != ".png") return report_usage(input_error("--reference " + *reference + ": expected a .png file name"));
     }
     const bool to_stdout = std::any_of(outputs.begin(), outputs.end(), [](const Output& o) { return o.to_stdout; });
     if (to_stdout && json)

@@ -13,6 +13,7 @@
 // Failures throw GltfError and become an input Error naming the file at load_gltf's boundary.
 #include "io/gltf_loader.h"
 
+#include "io/file_extension.h"
 #include "io/gltf_schema.h"
 #include "io/json_reader.h"
 
@@ -1032,9 +1033,7 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
     Result<std::string> bytes = model_io::read_file(path, name);
     if (!bytes) return bytes.error();
     try {
-        std::string ext = path.extension().string();
-        for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-        const bool binary = ext == ".glb";
+        const bool binary = lower_extension(path) == ".glb";
         std::error_code ec;
         fs::path folder = fs::canonical(path.parent_path().empty() ? fs::path(".") : path.parent_path(), ec);
         if (ec) return input_error(name + ": cannot resolve the model's folder: " + ec.message());

@@ -10,6 +10,7 @@
 #include "io/image_io.h"
 
 #include "io/exr_io.h"
+#include "io/file_extension.h"
 #include "io/output_file.h"
 
 #include <png.h>
@@ -512,12 +513,6 @@ Status check_image_buffer(int width, int height, size_t size) {
     return Ok{};
 }
 
-std::string lowercase(std::string s) {
-    for (char& c : s)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 } // namespace
 
 Status check_image_dimensions(const std::filesystem::path& path, uint64_t width, uint64_t height) {
@@ -632,7 +627,7 @@ Status write_pfm(const std::filesystem::path& path, const ImageF& image) {
 }
 
 Result<ImageFormat> image_format_for(const std::filesystem::path& path) {
-    const std::string ext = lowercase(path.extension().string());
+    const std::string ext = lower_extension(path);
     if (ext == ".png")
         return ImageFormat::png;
     if (ext == ".exr")

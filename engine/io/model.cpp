@@ -1,6 +1,7 @@
 // load_model's dispatch and the checks both model loaders share.
 #include "io/model.h"
 
+#include "io/file_extension.h"
 #include "io/gltf_loader.h"
 #include "io/obj_loader.h"
 
@@ -117,8 +118,7 @@ Material default_material() {
 } // namespace model_io
 
 Result<Model> load_model(const std::filesystem::path& path, const ModelOptions& options) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(path);
     if (ext == ".gltf" || ext == ".glb") return load_gltf(path, options);
     if (ext == ".obj") {
         if (options.camera_index || options.camera_name) {

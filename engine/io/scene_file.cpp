@@ -1,26 +1,24 @@
 #include "io/scene_file.h"
 
+#include "io/file_extension.h"
 #include "io/model.h"
 #include "io/model_scene.h"
 #include "io/scene_defaults.h"
 
-#include <cctype>
 
 namespace glint {
 
 bool is_model_file(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string e = lower_extension(p);
     return e == ".gltf" || e == ".glb" || e == ".obj";
 }
 
 Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptions& options,
                               std::vector<std::string>* warnings) {
     if (!is_model_file(path)) {
-        std::string e = path.extension().string();
-        for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-        if (e != ".json")
-            return input_error(path.string() + ": unknown file type " + (e.empty() ? "(no extension)" : path.extension().string()) +
+        if (lower_extension(path) != ".json")
+            return input_error(path.string() + ": unknown file type " +
+                               (path.has_extension() ? path.extension().string() : "(no extension)") +
                                " (expected .json, .gltf, .glb, .obj)");
         return load_scene(path, options);
     }

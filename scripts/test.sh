@@ -47,6 +47,9 @@ install_missing "the CI recipe checks" python3-yaml shellcheck
 
 scripts/setup.sh build-ci -DGLINT_WERROR=ON
 ctest --test-dir build-ci --output-on-failure -j "$jobs"
+# The `cpu` label's promise (tests/CMakeLists.txt): those tests pass with no Vulkan driver at all.
+VK_DRIVER_FILES=/nonexistent/none.json VK_ICD_FILENAMES=/nonexistent/none.json \
+  ctest --test-dir build-ci --output-on-failure -j "$jobs" -L cpu
 
 # Embedding, both ways; each renders a scene to a PNG and checks it (tests/embed/main.cpp).
 embed_scene=$PWD/scenes/bench_sphere.json

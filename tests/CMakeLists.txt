@@ -12,4 +12,27 @@ glint_warnings(glint_tests)
 include(GoogleTest)
 # Every test runs with the Khronos validation layer: validation_env.cpp turns it on in the test
 # process (and so in every CLI process a test starts) and fails a test on any message.
-gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60)
+#
+# Labels, so a subset can run where not everything is there (`ctest -L cpu`, `ctest -LE browser`):
+#   cpu       needs neither a Vulkan device nor a browser (loaders, metrics, image files, geometry)
+#   lavapipe  renders: needs a Vulkan 1.3 device (lavapipe, or the one GLINT_DEVICE names)
+#   browser   opens an HTML report in headless chromium
+# By test suite; every test is discovered once, under the first list that matches. scripts/test.sh
+# keeps the lists honest: it runs `-L cpu` again with no Vulkan driver, so a test that needs one and
+# is not listed here fails there.
+set(GLINT_BROWSER_TESTS "HtmlReportBrowser.*")
+set(GLINT_BROWSER_LAVAPIPE_TESTS "CheckReportBrowser.*")
+set(GLINT_LAVAPIPE_SUITES BenchmarkCli CheckCli CiRecipes Cli ConcaveFace DeterminismEnv FailureModes
+    GoldenHelper GoldenSuite LectureScenes/AutoQuality LightTiles LightingGpu MixedShading ModelCli
+    OutputSafety ProvenanceCli Render RenderOutputs ResourceBudget Table/HostileCorpus VulkanContext)
+list(TRANSFORM GLINT_LAVAPIPE_SUITES APPEND ".*")
+list(JOIN GLINT_LAVAPIPE_SUITES ":" GLINT_LAVAPIPE_TESTS)
+gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${GLINT_BROWSER_TESTS}"
+                     PROPERTIES LABELS browser)
+gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${GLINT_BROWSER_LAVAPIPE_TESTS}"
+                     PROPERTIES LABELS "browser;lavapipe")
+gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${GLINT_LAVAPIPE_TESTS}"
+                     PROPERTIES LABELS lavapipe)
+gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60
+  TEST_FILTER "*-${GLINT_BROWSER_TESTS}:${GLINT_BROWSER_LAVAPIPE_TESTS}:${GLINT_LAVAPIPE_TESTS}"
+  PROPERTIES LABELS cpu)

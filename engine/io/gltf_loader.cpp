@@ -16,6 +16,7 @@
 #include "io/file_extension.h"
 #include "io/gltf_schema.h"
 #include "io/json_reader.h"
+#include "io/scene_defaults.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -619,7 +620,7 @@ private:
         } else {
             if (default_material_ < 0) {
                 default_material_ = int(model_.materials.size());
-                model_.materials.push_back(model_io::default_material());
+                model_.materials.push_back(default_material(scene_defaults(Compat::none)));
             }
             material = uint32_t(default_material_);
         }

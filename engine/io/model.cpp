@@ -104,17 +104,6 @@ void compute_bounds(Model& model) {
     model.bounds_max = hi;
 }
 
-Material default_material() {
-    Material m;
-    m.name = "default";
-    m.kd = dvec3(0.8);
-    m.ka = m.kd;
-    m.ks = dvec3(0.0);
-    m.ke = dvec3(0.0);
-    m.shininess = 32;
-    return m;
-}
-
 } // namespace model_io
 
 Result<Model> load_model(const std::filesystem::path& path, const ModelOptions& options) {

@@ -82,10 +82,6 @@ Result<std::string> read_file(const std::filesystem::path& path, const std::stri
 // Fills bounds_min/bounds_max from the objects' transformed positions.
 void compute_bounds(Model& model);
 
-// glint's own material for geometry that names none (the scene file's default: kd 0.8, ka = kd,
-// ks 0, shininess 32).
-Material default_material();
-
 } // namespace model_io
 
 } // namespace glint

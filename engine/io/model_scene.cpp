@@ -68,7 +68,7 @@ Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& 
     scene.render.flat_convention = defaults.flat_convention;
     scene.render.clamp_vertex_colors = defaults.clamp_vertex_colors;
     scene.materials = model.materials;
-    if (scene.materials.empty()) scene.materials.push_back(model_io::default_material());
+    if (scene.materials.empty()) scene.materials.push_back(default_material(defaults));
     scene.objects = model.objects;
     for (Object& o : scene.objects) {
         if (o.material >= scene.materials.size()) o.material = 0; // loaders never do this; stay safe

@@ -6,6 +6,7 @@
 
 #include "io/json_reader.h"
 #include "io/obj_text_check.h"
+#include "io/scene_defaults.h"
 
 // The implementation is in Debian's shared libtinyobjloader (the float build: real_t = float,
 // matching the tinyobjloader::tinyobjloader target, which defines nothing).
@@ -163,7 +164,7 @@ Result<Model> load_obj(const std::filesystem::path& path) {
             model.materials.push_back(material(mtl[i], "material \"" + mtl[i].name + "\""));
             textures |= has_texture(mtl[i]);
         }
-        int default_material = -1;
+        int default_index = -1; // the default material's, once a face needs it
 
         uint64_t faces = 0, corners = 0;
         size_t skipped_faces = 0, lines = 0;
@@ -264,11 +265,11 @@ Result<Model> load_obj(const std::filesystem::path& path) {
                 if (m >= 0) {
                     material = uint32_t(m);
                 } else {
-                    if (default_material < 0) {
-                        default_material = int(model.materials.size());
-                        model.materials.push_back(model_io::default_material());
+                    if (default_index < 0) {
+                        default_index = int(model.materials.size());
+                        model.materials.push_back(default_material(scene_defaults(Compat::none)));
                     }
-                    material = uint32_t(default_material);
+                    material = uint32_t(default_index);
                 }
                 Object o;
                 o.name = order.size() > 1 ? shape_name + "#" + (m >= 0 ? mtl[size_t(m)].name : "default") : shape_name;

@@ -60,4 +60,17 @@ inline constexpr int default_line_samples = 8;
 // Name of the material a scene gets when it defines none.
 inline constexpr const char* default_material_name = "default";
 
+// The material a scene or model gets when it defines none: the mode's material defaults, named
+// default_material_name. The one definition; glint::default_material() is this in glint's mode.
+inline Material default_material(const SceneDefaults& defaults) {
+    Material m;
+    m.name = default_material_name;
+    m.kd = defaults.material_kd;
+    m.ka = defaults.material_ka.value_or(m.kd);
+    m.ks = defaults.material_ks;
+    m.ke = defaults.material_ke;
+    m.shininess = defaults.material_shininess;
+    return m;
+}
+
 } // namespace glint

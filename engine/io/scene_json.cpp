@@ -191,17 +191,6 @@ Material parse_material(const Json& j, const std::string& path, const std::strin
     return m;
 }
 
-Material default_material(const SceneDefaults& defaults) {
-    Material m;
-    m.name = default_material_name;
-    m.kd = defaults.material_kd;
-    m.ka = defaults.material_ka.value_or(m.kd);
-    m.ks = defaults.material_ks;
-    m.ke = defaults.material_ke;
-    m.shininess = defaults.material_shininess;
-    return m;
-}
-
 void parse_materials(const Json* j, Scene& scene, Context& ctx) {
     if (j) {
         if (!j->is_object()) {

@@ -180,11 +180,7 @@ Status check_light(const Light& l, const std::string& p) {
 
 } // namespace
 
-Material default_material() {
-    Material m;
-    m.name = default_material_name;
-    return m;
-}
+Material default_material() { return default_material(scene_defaults(Compat::none)); }
 
 Status validate_scene(const Scene& scene) {
     if (Status s = check_camera(scene.camera); !s) return s;

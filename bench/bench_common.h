@@ -11,6 +11,7 @@
 #pragma once
 
 #include "io/scene_json.h"
+#include "scene/shading_names.h"
 
 #include <glint/scene.h>
 
@@ -77,10 +78,11 @@ inline Args parse_args(int argc, char** argv) {
         std::string arg = argv[i];
         if (arg == "--shading") {
             std::string v = value(i);
-            if (v == "flat") a.shading = glint::Shading::flat;
-            else if (v == "gouraud") a.shading = glint::Shading::gouraud;
-            else if (v == "phong") a.shading = glint::Shading::phong;
-            else usage_error(program, "--shading: expected flat | gouraud | phong, got '" + v + "'");
+            const auto* named = std::find_if(glint::shading_names.begin(), glint::shading_names.end(),
+                                             [&](const auto& n) { return v == n.first; });
+            if (named == glint::shading_names.end())
+                usage_error(program, "--shading: expected flat | gouraud | phong, got '" + v + "'");
+            a.shading = named->second;
         } else if (arg == "--size") {
             std::string v = value(i);
             if (std::sscanf(v.c_str(), "%dx%d", &a.width, &a.height) != 2 || a.width < 1 || a.height < 1 ||
@@ -129,10 +131,6 @@ inline double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-inline const char* shading_name(glint::Shading s) {
-    return s == glint::Shading::flat ? "flat" : s == glint::Shading::gouraud ? "gouraud" : "phong";
 }
 
 struct FrameReport {

@@ -2,6 +2,7 @@
 // and pipeline built once), each iteration = record + submit + wait + readback into an Image8.
 //   build/bench/glint_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "io/scene_json.h"
+#include "scene/shading_names.h"
 
 #include <glint/renderer.h>
 
@@ -51,8 +52,7 @@ void BM_ShowcaseFrame(benchmark::State& state) {
         auto img = r->draw8();
         benchmark::DoNotOptimize(img);
     }
-    state.SetLabel(s.render.shading == glint::Shading::flat ? "flat"
-                   : s.render.shading == glint::Shading::gouraud ? "gouraud" : "phong");
+    state.SetLabel(glint::shading_name(s.render.shading));
 }
 BENCHMARK(BM_ShowcaseFrame)
     ->ArgNames({"shading", "size", "msaa"})

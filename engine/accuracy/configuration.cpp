@@ -18,8 +18,6 @@ Scene apply_configuration(const Scene& scene, const Configuration& c) {
     return s;
 }
 
-const char* shading_name(Shading s) { return s == Shading::flat ? "flat" : s == Shading::gouraud ? "gouraud" : "phong"; }
-
 std::string shading_summary(const Scene& scene) {
     int count[3] = {0, 0, 0};
     for (const Object& o : scene.objects) ++count[int(shading_of(scene, o))];

@@ -3,6 +3,7 @@
 // what it costs.
 #pragma once
 
+#include "scene/shading_names.h" // shading_name, for labels
 #include "scene/tessellation_level.h"
 
 #include <glint/scene.h>
@@ -23,7 +24,6 @@ Scene apply_configuration(const Scene& scene, const Configuration& config);
 
 // Short label for charts: "P32 s8" = Phong, level 32, 8 area samples ("-" for the scene's own).
 std::string configuration_label(const Configuration& config);
-const char* shading_name(Shading shading);
 // "phong" when every object has the scene's mode, else e.g. "mixed (2 flat, 2 gouraud, 1 phong)".
 std::string shading_summary(const Scene& scene);
 

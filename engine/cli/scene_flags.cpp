@@ -2,6 +2,7 @@
 
 #include "io/scene_file.h"
 #include "io/sha256.h"
+#include "scene/shading_names.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -38,8 +39,7 @@ Status set_enum(const Args& args, const std::string& flag, E& target,
 
 Status apply_flags(const Args& args, Scene& scene) {
     RenderSettings& r = scene.render;
-    if (Status s = set_enum<Shading>(args, "--shading", r.shading,
-                                     {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}});
+    if (Status s = set_enum<Shading>(args, "--shading", r.shading, shading_names);
         !s)
         return s;
     // A flag overrides the whole scene, objects that choose their own shading included.

@@ -6,6 +6,7 @@
 #include "accuracy/sweep.h"
 #include "io/image_io.h"
 #include "report/chart.h"
+#include "scene/shading_names.h"
 
 #include <glint/renderer.h>
 
@@ -84,10 +85,11 @@ int run_sweep(const std::vector<std::string>& argv) {
         std::stringstream ss(*v);
         std::string item;
         while (std::getline(ss, item, ',')) {
-            if (item == "flat") options.shadings.push_back(Shading::flat);
-            else if (item == "gouraud") options.shadings.push_back(Shading::gouraud);
-            else if (item == "phong") options.shadings.push_back(Shading::phong);
-            else return report_usage(input_error("--shadings: expected flat, gouraud or phong, got '" + item + "'"));
+            const auto* named = std::find_if(shading_names.begin(), shading_names.end(),
+                                             [&](const auto& n) { return item == n.first; });
+            if (named == shading_names.end())
+                return report_usage(input_error("--shadings: expected flat, gouraud or phong, got '" + item + "'"));
+            options.shadings.push_back(named->second);
         }
     }
     if (auto v = args.get("--levels")) {

@@ -2,6 +2,7 @@
 
 #include "io/json_reader.h"
 #include "io/scene_file.h"
+#include "scene/shading_names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,8 +57,7 @@ Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
                 fail(e.path_of("scene"), "no such scene file " + entry.scene.string());
             entry.label = e.string("label").value_or(rel.stem().string());
             if (const Json* s = e.get("shading"))
-                entry.shading = read_enum<Shading>(*s, e.path_of("shading"),
-                                                   {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}});
+                entry.shading = read_enum<Shading>(*s, e.path_of("shading"), shading_names);
             entry.area_samples = e.integer("area_samples", 1, 4096);
             if (const Json* s = e.get("pattern"))
                 entry.pattern = read_enum<SamplePattern>(*s, e.path_of("pattern"),

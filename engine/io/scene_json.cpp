@@ -8,6 +8,7 @@
 
 #include "io/json_reader.h"
 #include "io/scene_defaults.h"
+#include "scene/shading_names.h"
 #include "scene/tessellation_level.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -145,9 +146,7 @@ void parse_render(const Json* j, RenderSettings& render, const SceneDefaults& de
     if (!j) return;
 
     ObjectReader r(*j, "render", "render settings");
-    if (auto v = r.enumeration<Shading>("shading", {{"flat", Shading::flat},
-                                                    {"gouraud", Shading::gouraud},
-                                                    {"phong", Shading::phong}})) {
+    if (auto v = r.enumeration<Shading>("shading", shading_names)) {
         render.shading = *v;
     }
     auto specular = r.enumeration<SpecularModel>(
@@ -473,7 +472,7 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
     }
     if (shape) count_faces(shape_face_count(object.shape), r.path_of("shape"), ctx);
     object.shading = r.enumeration<Shading>(
-        "shading", {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}});
+        "shading", shading_names);
 
     ModelOptions model_options;
     if (mesh) {

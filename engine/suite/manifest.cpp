@@ -2,6 +2,7 @@
 
 #include "io/json_reader.h"
 #include "io/scene_file.h"
+#include "scene/shading_names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,8 +24,6 @@ constexpr int max_nesting = 16;
 constexpr size_t max_file_bytes = size_t(16) << 20;
 constexpr size_t max_cases = 100000;
 constexpr int max_image_size = 16384;
-
-const EnumTable<Shading> kShadings = {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}};
 
 // Policy keys are glint diff's flag names without the dashes; present keys override `base`.
 DiffPolicy read_policy(const Json& j, const std::string& path, DiffPolicy base) {
@@ -142,14 +141,14 @@ Suite parse_suite(const Json& root, const fs::path& manifest) {
                 shadings.clear();
                 std::set<int> seen;
                 for (size_t k = 0; k < s->size(); ++k) {
-                    Shading m = read_enum<Shading>((*s)[k], index_path(c.path_of("shading"), k), kShadings);
+                    Shading m = read_enum<Shading>((*s)[k], index_path(c.path_of("shading"), k), shading_names);
                     if (!seen.insert(int(m)).second)
                         fail(index_path(c.path_of("shading"), k), "the mode " + describe((*s)[k]) + " is listed twice");
                     shadings.push_back(m);
                 }
                 expanded = true;
             } else {
-                shadings = {read_enum<Shading>(*s, c.path_of("shading"), kShadings)};
+                shadings = {read_enum<Shading>(*s, c.path_of("shading"), shading_names)};
             }
         }
         RenderOverrides overrides = read_overrides(c);
@@ -161,7 +160,7 @@ Suite parse_suite(const Json& root, const fs::path& manifest) {
         for (const fs::path& scene : expand_scene(base, scene_text, c.path_of("scene"))) {
             for (const std::optional<Shading>& shading : shadings) {
                 std::map<std::string, std::string> vars = {{"scene", scene.stem().string()}};
-                if (shading) vars["shading"] = shading_key(*shading);
+                if (shading) vars["shading"] = shading_name(*shading);
                 SuiteCase sc;
                 sc.index = suite.cases.size();
                 sc.json_path = path;
@@ -170,7 +169,7 @@ Suite parse_suite(const Json& root, const fs::path& manifest) {
                 if (shading) sc.overrides.shading = shading;
                 sc.policy = policy;
                 sc.name = name_template ? substitute(*name_template, vars, c.path_of("name"))
-                                        : scene.stem().string() + (expanded ? std::string(".") + shading_key(*shading) : "");
+                                        : scene.stem().string() + (expanded ? std::string(".") + shading_name(*shading) : "");
                 if (sc.name.empty() || sc.name.find_first_of("/\\") != std::string::npos || sc.name[0] == '.')
                     fail(c.path_of("name"), "a case name must be a plain file name, got " + describe(Json(sc.name)));
                 vars["name"] = sc.name;
@@ -191,8 +190,6 @@ Suite parse_suite(const Json& root, const fs::path& manifest) {
 }
 
 } // namespace
-
-const char* shading_key(Shading s) { return s == Shading::flat ? "flat" : s == Shading::gouraud ? "gouraud" : "phong"; }
 
 Result<Suite> load_suite(const fs::path& manifest) {
     const std::string name = manifest.string();

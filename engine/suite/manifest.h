@@ -72,6 +72,4 @@ Result<std::vector<Scene>> load_case_scenes(const Suite& suite);
 // Applies overrides to a loaded scene (all but compat, which applies at load time).
 void apply_overrides(const RenderOverrides& overrides, Scene& scene);
 
-const char* shading_key(Shading shading); // "flat", "gouraud", "phong"
-
 } // namespace glint

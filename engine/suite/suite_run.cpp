@@ -1,6 +1,7 @@
 #include "suite/suite_run.h"
 
 #include "io/image_io.h"
+#include "scene/shading_names.h"
 
 #include <chrono>
 #include <set>
@@ -34,7 +35,7 @@ CaseResult case_header(const SuiteCase& c, const Scene& scene, double cost) {
     r.name = c.name;
     r.scene = c.scene.generic_string();
     r.golden = c.golden.generic_string();
-    r.shading = shading_key(scene.render.shading);
+    r.shading = shading_name(scene.render.shading);
     r.width = scene.render.width;
     r.height = scene.render.height;
     r.cost = cost;

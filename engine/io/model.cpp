@@ -1,6 +1,7 @@
 // load_model's dispatch and the checks both model loaders share.
 #include "io/model.h"
 
+#include "io/file_extension.h"
 #include "io/gltf_loader.h"
 #include "io/obj_loader.h"
 
@@ -103,22 +104,10 @@ void compute_bounds(Model& model) {
     model.bounds_max = hi;
 }
 
-Material default_material() {
-    Material m;
-    m.name = "default";
-    m.kd = dvec3(0.8);
-    m.ka = m.kd;
-    m.ks = dvec3(0.0);
-    m.ke = dvec3(0.0);
-    m.shininess = 32;
-    return m;
-}
-
 } // namespace model_io
 
 Result<Model> load_model(const std::filesystem::path& path, const ModelOptions& options) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(path);
     if (ext == ".gltf" || ext == ".glb") return load_gltf(path, options);
     if (ext == ".obj") {
         if (options.camera_index || options.camera_name) {

@@ -1,22 +1,27 @@
 #include "io/scene_file.h"
 
+#include "io/file_extension.h"
 #include "io/model.h"
 #include "io/model_scene.h"
 #include "io/scene_defaults.h"
 
-#include <cctype>
 
 namespace glint {
 
 bool is_model_file(const std::filesystem::path& p) {
-    std::string e = p.extension().string();
-    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string e = lower_extension(p);
     return e == ".gltf" || e == ".glb" || e == ".obj";
 }
 
 Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptions& options,
                               std::vector<std::string>* warnings) {
-    if (!is_model_file(path)) return load_scene(path, options);
+    if (!is_model_file(path)) {
+        if (lower_extension(path) != ".json")
+            return input_error(path.string() + ": unknown file type " +
+                               (path.has_extension() ? path.extension().string() : "(no extension)") +
+                               " (expected .json, .gltf, .glb, .obj)");
+        return load_scene(path, options);
+    }
     auto model = load_model(path);
     if (!model) return model.error();
     if (warnings) warnings->insert(warnings->end(), model->warnings.begin(), model->warnings.end());
@@ -30,6 +35,13 @@ Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptio
     r.flat_convention = d.flat_convention;
     r.clamp_vertex_colors = d.clamp_vertex_colors;
     return scene;
+}
+
+Result<Scene> load_scene_file(const std::filesystem::path& path, const SceneFileOptions& options,
+                              std::vector<std::string>* warnings) {
+    LoadOptions load;
+    load.compat = options.compat;
+    return load_scene_file(path, load, warnings);
 }
 
 } // namespace glint

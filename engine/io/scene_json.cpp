@@ -8,6 +8,7 @@
 
 #include "io/json_reader.h"
 #include "io/scene_defaults.h"
+#include "scene/shading_names.h"
 #include "scene/tessellation_level.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -145,9 +146,7 @@ void parse_render(const Json* j, RenderSettings& render, const SceneDefaults& de
     if (!j) return;
 
     ObjectReader r(*j, "render", "render settings");
-    if (auto v = r.enumeration<Shading>("shading", {{"flat", Shading::flat},
-                                                    {"gouraud", Shading::gouraud},
-                                                    {"phong", Shading::phong}})) {
+    if (auto v = r.enumeration<Shading>("shading", shading_names)) {
         render.shading = *v;
     }
     auto specular = r.enumeration<SpecularModel>(
@@ -188,17 +187,6 @@ Material parse_material(const Json& j, const std::string& path, const std::strin
     m.ke = r.color("ke", max_light_color).value_or(defaults.material_ke);
     m.shininess = r.number("shininess", {0, max_exponent}).value_or(defaults.material_shininess);
     r.finish();
-    return m;
-}
-
-Material default_material(const SceneDefaults& defaults) {
-    Material m;
-    m.name = default_material_name;
-    m.kd = defaults.material_kd;
-    m.ka = defaults.material_ka.value_or(m.kd);
-    m.ks = defaults.material_ks;
-    m.ke = defaults.material_ke;
-    m.shininess = defaults.material_shininess;
     return m;
 }
 
@@ -484,7 +472,7 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
     }
     if (shape) count_faces(shape_face_count(object.shape), r.path_of("shape"), ctx);
     object.shading = r.enumeration<Shading>(
-        "shading", {{"flat", Shading::flat}, {"gouraud", Shading::gouraud}, {"phong", Shading::phong}});
+        "shading", shading_names);
 
     ModelOptions model_options;
     if (mesh) {

@@ -141,16 +141,9 @@ int run_motion(const std::vector<std::string>& argv) {
     if (!args.get("--move")) return report_usage(input_error("glint motion: --move light:N or object:N is required"));
     std::vector<Shading> shadings = {Shading::flat, Shading::gouraud, Shading::phong};
     if (auto v = args.get("--shadings")) {
-        shadings.clear();
-        std::stringstream ss(*v);
-        std::string item;
-        while (std::getline(ss, item, ',')) {
-            if (item == "flat") shadings.push_back(Shading::flat);
-            else if (item == "gouraud") shadings.push_back(Shading::gouraud);
-            else if (item == "phong") shadings.push_back(Shading::phong);
-            else return report_usage(input_error("--shadings: expected flat, gouraud or phong, got '" + item + "'"));
-        }
-        if (shadings.empty()) return report_usage(input_error("--shadings: expected a comma-separated list"));
+        auto list = parse_shading_list("--shadings", *v);
+        if (!list) return report_usage(list.error());
+        shadings = *list;
     }
     std::vector<int> levels = {0};
     if (auto v = args.get("--levels")) {

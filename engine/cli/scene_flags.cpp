@@ -4,6 +4,7 @@
 #include "io/sha256.h"
 #include "scene/shading_names.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +115,21 @@ const std::vector<OptionSpec>& scene_flag_specs() {
 std::vector<OptionSpec> concat(std::vector<OptionSpec> a, const std::vector<OptionSpec>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
+}
+
+Result<std::vector<Shading>> parse_shading_list(const std::string& flag, const std::string& list) {
+    std::vector<Shading> shadings;
+    std::stringstream ss(list);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        const auto* named = std::find_if(shading_names.begin(), shading_names.end(),
+                                         [&](const auto& n) { return item == n.first; });
+        if (named == shading_names.end())
+            return input_error(flag + ": expected flat, gouraud or phong, got '" + item + "'");
+        shadings.push_back(named->second);
+    }
+    if (shadings.empty()) return input_error(flag + ": expected a comma-separated list");
+    return shadings;
 }
 
 Status check_scene_flags(const Args& args) {

@@ -25,6 +25,10 @@ Status check_scene_flags(const Args& args);
 Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, bool quiet,
                                     std::string* sha256 = nullptr);
 
+// The modes a comma-separated LIST names ("flat,phong"), for --shadings (sweep, motion); a usage
+// error names `flag` and the item it does not know.
+Result<std::vector<Shading>> parse_shading_list(const std::string& flag, const std::string& list);
+
 // `a` followed by `b`.
 std::vector<OptionSpec> concat(std::vector<OptionSpec> a, const std::vector<OptionSpec>& b);
 

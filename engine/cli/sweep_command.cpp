@@ -81,16 +81,9 @@ int run_sweep(const std::vector<std::string>& argv) {
     if (!out) return report_usage(input_error("glint sweep: --out DIR is required"));
     SweepOptions options;
     if (auto v = args.get("--shadings")) {
-        options.shadings.clear();
-        std::stringstream ss(*v);
-        std::string item;
-        while (std::getline(ss, item, ',')) {
-            const auto* named = std::find_if(shading_names.begin(), shading_names.end(),
-                                             [&](const auto& n) { return item == n.first; });
-            if (named == shading_names.end())
-                return report_usage(input_error("--shadings: expected flat, gouraud or phong, got '" + item + "'"));
-            options.shadings.push_back(named->second);
-        }
+        auto list = parse_shading_list("--shadings", *v);
+        if (!list) return report_usage(list.error());
+        options.shadings = *list;
     }
     if (auto v = args.get("--levels")) {
         auto l = int_list("--levels", *v, 1, 512);

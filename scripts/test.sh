@@ -10,6 +10,9 @@
 # embed build (unoptimised: it checks the build and the API, not speed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each phase's wall time on stderr, so CI logs show where the time goes.
+phase_start=$SECONDS
+phase() { echo "test: [$((SECONDS - phase_start)) s] $*" >&2; }
 jobs=$(nproc)
 
 # Installs the Debian packages given that are missing (as root), saying which test needs them;
@@ -45,12 +48,15 @@ install_missing recommends "the HTML report tests" chromium
 install_missing "the fuzz targets" clang-14
 install_missing "the CI recipe checks" python3-yaml shellcheck
 
+phase "Release build"
 scripts/setup.sh build-ci -DGLINT_WERROR=ON
+phase "Release tests"
 ctest --test-dir build-ci --output-on-failure -j "$jobs"
 # The `cpu` label's promise (tests/CMakeLists.txt): those tests pass with no Vulkan driver at all.
 VK_DRIVER_FILES=/nonexistent/none.json VK_ICD_FILENAMES=/nonexistent/none.json \
   ctest --test-dir build-ci --output-on-failure -j "$jobs" -L cpu
 
+phase "embedding"
 # Embedding, both ways; each renders a scene to a PNG and checks it (tests/embed/main.cpp).
 embed_scene=$PWD/scenes/bench_sphere.json
 rm -rf build-ci/embed-prefix build-ci/embed-package build-ci/embed-subdirectory
@@ -64,16 +70,27 @@ cmake -S tests/embed -B build-ci/embed-subdirectory -G Ninja -DCMAKE_BUILD_TYPE=
 cmake --build build-ci/embed-subdirectory
 build-ci/embed-subdirectory/embed_render "$embed_scene" build-ci/embed-subdirectory/out.png
 
+phase "ASan build"
+# -O1 -g1, as the sanitizers' documentation recommends: line tables for the reports, and a
+# build that compiles in less of CI's time.
 scripts/setup.sh build-asan -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DGLINT_BUILD_BENCH=OFF
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DGLINT_BUILD_BENCH=OFF
 # Leak checking covers glint's own allocations; the driver's one-time allocations that live until
-# exit are listed in tests/lsan.supp.
+# exit are listed in tests/lsan.supp. Left out under the sanitizers (they ran in the Release build
+# above): the tests that only orchestrate many CLI processes over code the other tests already
+# run under ASan (the determinism grid, the shard and CI-recipe runs, the browser reports), which
+# would take a third of CI's time at ASan's speed.
+phase "ASan tests"
+asan_skip='DeterminismEnv|CiRecipes|CheckReportBrowser|HtmlReportBrowser|CheckCli.ShardsPartition|CheckCli.FourConcurrentShards'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -E "$asan_skip"
 
+phase "fuzz build"
 # Fuzzing: every target for FUZZ_SECONDS (default 15) on top of the committed corpora. A finding
 # fails the run and leaves the input in build-fuzz/fuzz-artifacts/.
 CC=clang-14 CXX=clang++-14 scripts/setup.sh build-fuzz -DGLINT_FUZZ=ON -DGLINT_BUILD_TESTS=OFF \
-  -DGLINT_BUILD_BENCH=OFF -DGLINT_BUILD_CLI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  -DGLINT_BUILD_BENCH=OFF -DGLINT_BUILD_CLI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG"
+phase "fuzzing"
 scripts/fuzz.sh build-fuzz "-max_total_time=${FUZZ_SECONDS:-15}"
+phase "done"

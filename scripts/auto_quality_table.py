@@ -10,7 +10,7 @@ For each scene at 512x512 and each tolerance E (1/255 and 2/255, image scope):
     time) whose measured image-scope error meets E.
 Writes table.md, results.json and predicted_vs_measured.svg into the output folder.
 
-usage: scripts/auto_quality_table.py BUILD_DIR OUT_DIR
+usage: scripts/auto_quality_table.py BUILD_DIR OUT_DIR [--chart-only]
 """
 import csv, json, os, subprocess, sys, tempfile
 
@@ -34,7 +34,9 @@ def main():
     glint = os.path.join(build, "glint")
     os.makedirs(out, exist_ok=True)
     results = []
-    for scene in SCENES:
+    if "--chart-only" in sys.argv:  # redraw from the last run's results.json
+        results = json.load(open(os.path.join(out, "results.json")))
+    for scene in [] if results else SCENES:
         with tempfile.TemporaryDirectory() as tmp:
             run([glint, "sweep", scene, "--size", SIZE, "--levels", "4,8,16,32,64,128", "--samples", "1,2,4,8,16,32,64",
                  "--frames", "9", "-q", "-o", tmp])
@@ -89,7 +91,8 @@ def main():
            f'<rect width="{W}" height="{H}" fill="white"/>',
            f'<text x="{W/2}" y="18" text-anchor="middle" font-size="13">predicted vs measured image error (1/255), 512x512</text>']
     for f_, dash in ((1, ""), (2, ' stroke-dasharray="4 3"'), (0.5, ' stroke-dasharray="4 3"')):
-        svg.append(f'<line x1="{sx(lo)}" y1="{sy(max(lo, lo * f_))}" x2="{sx(min(hi, hi / f_))}" y2="{sy(min(hi, hi / f_) * f_)}" stroke="#888"{dash}/>')
+        x0, x1 = max(lo, lo / f_), min(hi, hi / f_)  # the line predicted = f * measured, inside the plot
+        svg.append(f'<line x1="{sx(x0)}" y1="{sy(f_ * x0)}" x2="{sx(x1)}" y2="{sy(f_ * x1)}" stroke="#888"{dash}/>')
     for m_, p_ in pts:
         svg.append(f'<circle cx="{sx(m_):.1f}" cy="{sy(p_):.1f}" r="4" fill="#c33"/>')
     for v in (0.1, 0.2, 0.5, 1, 2, 5):

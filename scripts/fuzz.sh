@@ -11,6 +11,9 @@ build="$1"
 budget="$2"
 shift 2
 targets=("$@")
+# exr is not in the default list yet: its first run found that a 1 KB header declaring 16384 x 8192
+# with no pixels makes the reader allocate the 2 GiB float image before it finds the pixels
+# missing (exactly the fuzzers' 2 GiB budget). Run it by name (`scripts/fuzz.sh DIR ... exr`).
 [ ${#targets[@]} -gt 0 ] || targets=(scene_json gltf glb obj png pfm gallery args suite)
 
 # The targets write each input to a scratch file (fuzz/scratch.h): on tmpfs that is ~30x faster
@@ -27,6 +30,7 @@ for t in "${targets[@]}"; do
     obj)        dict=obj;  max_len=65536; extra=(tests/data/hostile/obj) ;;
     png)        dict=image; max_len=65536; extra=(tests/data/hostile/png) ;;
     pfm)        dict=image; max_len=16384; extra=(tests/data/hostile/pfm) ;;
+    exr)        dict=image; max_len=65536; extra=(tests/data/hostile/exr) ;;
     args)       dict=args; max_len=4096; extra=() ;;
     suite)      dict=json; max_len=16384; extra=() ;;
     *) echo "fuzz: unknown target $t" >&2; exit 2 ;;

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# Builds and runs the whole test suite twice: a Release build with warnings as errors, and an
-# ASan+UBSan build. Every test runs with VK_LAYER_KHRONOS_validation (see tests/CMakeLists.txt).
-# Between the two, tests/embed (an external project) embeds glint both ways the README shows:
-# find_package after `cmake --install` of the Release build, and add_subdirectory. Then builds
-# the libFuzzer targets (clang 14) and runs each for a bounded time on top of its seeds, the
-# hostile corpus and the regression files (docs/fuzzing.md).
-# Build cost is kept down by building each program only where it is tested: no benchmarks in the
-# ASan build, no CLI or benchmarks in the fuzz build, only the library in the add_subdirectory
-# embed build (unoptimised: it checks the build and the API, not speed).
+# Builds and runs the whole test suite twice: a Release build with warnings as errors (GCC), and
+# an ASan+UBSan build (clang 14). Every test runs with VK_LAYER_KHRONOS_validation (see
+# tests/CMakeLists.txt). Between the two, tests/embed (an external project) embeds glint both ways
+# the README shows: find_package after `cmake --install` of the Release build, and
+# add_subdirectory. The ASan build also holds the libFuzzer targets, which then run each for a
+# bounded time on top of their seeds, the hostile corpus and the regression files
+# (docs/fuzzing.md). Build cost is kept down by building each program only where it is tested: no
+# benchmarks in the ASan build, only the library in the add_subdirectory embed build
+# (unoptimised: it checks the build and the API, not speed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Each phase's wall time on stderr, so CI logs show where the time goes.
@@ -70,27 +70,27 @@ cmake -S tests/embed -B build-ci/embed-subdirectory -G Ninja -DCMAKE_BUILD_TYPE=
 cmake --build build-ci/embed-subdirectory
 build-ci/embed-subdirectory/embed_render "$embed_scene" build-ci/embed-subdirectory/out.png
 
-phase "ASan build"
-# -O1 -g1, as the sanitizers' documentation recommends: line tables for the reports, and a
-# build that compiles in less of CI's time.
-scripts/setup.sh build-asan -DGLINT_WERROR=ON -DGLINT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DGLINT_BUILD_BENCH=OFF
+phase "ASan + fuzz build"
+# One clang build serves both the sanitizer run of the test suite and the libFuzzer targets: ASan
+# and UBSan everywhere, libFuzzer's coverage instrumentation too (fuzzer-no-link; only the fuzz
+# executables link libFuzzer). -O1 -g1, as the sanitizers' documentation recommends. No -Werror:
+# clang does not know some of GCC's warning options, and the Release build above is the -Werror
+# gate.
+CC=clang-14 CXX=clang++-14 scripts/setup.sh build-asan -DGLINT_FUZZ=ON -DGLINT_BUILD_BENCH=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
+phase "ASan tests"
 # Leak checking covers glint's own allocations; the driver's one-time allocations that live until
 # exit are listed in tests/lsan.supp. Left out under the sanitizers (they ran in the Release build
 # above): the tests that only orchestrate many CLI processes over code the other tests already
 # run under ASan (the determinism grid, the shard and CI-recipe runs, the browser reports), which
 # would take a third of CI's time at ASan's speed.
-phase "ASan tests"
 asan_skip='DeterminismEnv|CiRecipes|CheckReportBrowser|HtmlReportBrowser|CheckCli.ShardsPartition|CheckCli.FourConcurrentShards'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -E "$asan_skip"
 
-phase "fuzz build"
 # Fuzzing: every target for FUZZ_SECONDS (default 15) on top of the committed corpora. A finding
-# fails the run and leaves the input in build-fuzz/fuzz-artifacts/.
-CC=clang-14 CXX=clang++-14 scripts/setup.sh build-fuzz -DGLINT_FUZZ=ON -DGLINT_BUILD_TESTS=OFF \
-  -DGLINT_BUILD_BENCH=OFF -DGLINT_BUILD_CLI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG"
+# fails the run and leaves the input in build-asan/fuzz-artifacts/.
 phase "fuzzing"
-scripts/fuzz.sh build-fuzz "-max_total_time=${FUZZ_SECONDS:-15}"
+scripts/fuzz.sh build-asan "-max_total_time=${FUZZ_SECONDS:-15}"
 phase "done"

@@ -8,6 +8,20 @@
 #include <filesystem>
 #include <fstream>
 
+// ASan reserves its shadow memory up front, so `ulimit -v` cannot stand for a small device
+// there; the ASan build caps allocations instead. GCC says __SANITIZE_ADDRESS__, clang
+// __has_feature(address_sanitizer).
+#if defined(__SANITIZE_ADDRESS__)
+#define GLINT_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GLINT_TEST_ASAN 1
+#endif
+#endif
+#ifndef GLINT_TEST_ASAN
+#define GLINT_TEST_ASAN 0
+#endif
+
 namespace glint {
 namespace {
 
@@ -127,7 +141,7 @@ TEST(ResourceBudget, VulkanOutOfMemoryIsExitOneWithAMessage) {
                                           "lights": [{"type": "point", "position": [2, 2, 2]}]})";
     const std::string render = std::string(GLINT_CLI_PATH) + " render " + (dir / "big.json").string() + " -o " +
                                (dir / "out.png").string();
-#if defined(__SANITIZE_ADDRESS__)
+#if GLINT_TEST_ASAN
     const std::string command = "env ASAN_OPTIONS=detect_leaks=0:max_allocation_size_mb=512:allocator_may_return_null=1 " + render;
 #else
     const std::string command = "bash -c 'ulimit -v 2000000; exec " + render + "'";

@@ -101,4 +101,17 @@ Result<double> parse_double(const std::string& text, const std::string& what, do
     return v;
 }
 
+Result<std::vector<int>> int_list(const std::string& flag, const std::string& text, long lo, long hi) {
+    std::vector<int> out;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        auto v = parse_int(item, flag, lo, hi);
+        if (!v) return v.error();
+        out.push_back(int(*v));
+    }
+    if (out.empty()) return input_error(flag + ": expected a comma-separated list");
+    return out;
+}
+
 } // namespace glint::cli

@@ -38,5 +38,7 @@ std::string format_help(const std::string& usage, const std::string& description
 // Parses a whole number / number in [lo, hi]; `what` names the flag in the message.
 Result<long> parse_int(const std::string& text, const std::string& what, long lo, long hi);
 Result<double> parse_double(const std::string& text, const std::string& what, double lo, double hi);
+// A comma-separated list of integers in [lo, hi] (`--levels 4,8,16`); empty lists are refused.
+Result<std::vector<int>> int_list(const std::string& flag, const std::string& text, long lo, long hi);
 
 } // namespace glint::cli

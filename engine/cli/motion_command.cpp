@@ -47,19 +47,6 @@ Result<dvec3> parse_vec3(const std::string& flag, const std::string& text) {
     return dvec3(v[0], v[1], v[2]);
 }
 
-Result<std::vector<int>> int_list(const std::string& flag, const std::string& text, long lo, long hi) {
-    std::vector<int> out;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        auto v = parse_int(item, flag, lo, hi);
-        if (!v) return v.error();
-        out.push_back(int(*v));
-    }
-    if (out.empty()) return input_error(flag + ": expected a comma-separated list");
-    return out;
-}
-
 // --move, --from, --to, --spin, --axis, --frames against the loaded scene.
 Result<MotionPath> motion_path(const Args& args, const Scene& scene) {
     MotionPath path;

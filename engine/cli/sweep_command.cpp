@@ -35,19 +35,6 @@ const std::vector<OptionSpec> kOwnSpecs = {
 
 const std::vector<OptionSpec> kSpecs = concat(kOwnSpecs, scene_flag_specs());
 
-Result<std::vector<int>> int_list(const std::string& flag, const std::string& text, long lo, long hi) {
-    std::vector<int> out;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        auto v = parse_int(item, flag, lo, hi);
-        if (!v) return v.error();
-        out.push_back(int(*v));
-    }
-    if (out.empty()) return input_error(flag + ": expected a comma-separated list");
-    return out;
-}
-
 void progress_bar(size_t done, size_t total) {
     static const bool tty = isatty(2);
     int width = 40, filled = int(width * done / std::max<size_t>(total, 1));

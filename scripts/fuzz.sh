@@ -11,10 +11,7 @@ build="$1"
 budget="$2"
 shift 2
 targets=("$@")
-# exr is not in the default list yet: its first run found that a 1 KB header declaring 16384 x 8192
-# with no pixels makes the reader allocate the 2 GiB float image before it finds the pixels
-# missing (exactly the fuzzers' 2 GiB budget). Run it by name (`scripts/fuzz.sh DIR ... exr`).
-[ ${#targets[@]} -gt 0 ] || targets=(scene_json gltf glb obj png pfm gallery args suite)
+[ ${#targets[@]} -gt 0 ] || targets=(scene_json gltf glb obj png pfm exr gallery args suite)
 
 # The targets write each input to a scratch file (fuzz/scratch.h): on tmpfs that is ~30x faster
 # than on disk.

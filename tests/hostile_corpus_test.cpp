@@ -89,7 +89,10 @@ std::string row_name(const ::testing::TestParamInfo<size_t>& info) {
     std::string name = table()[info.param].file;
     for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    return name;
+    // A file tried by a second command (another row) gets the row's ordinal among that file's rows.
+    size_t earlier = 0;
+    for (size_t i = 0; i < info.param; ++i) earlier += table()[i].file == table()[info.param].file;
+    return earlier ? name + "_" + std::to_string(earlier + 1) : name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, HostileCorpus, ::testing::Range<size_t>(0, table().size()), row_name);

@@ -112,8 +112,9 @@ TEST(ResourceBudget, ShadingWorkIsBounded) {
 }
 
 // The finding: 16384^2, msaa 4 and a 2048 x 2048 sphere aborted with VK_ERROR_OUT_OF_DEVICE_MEMORY
-// after 16 s. Now the renderer refuses it before allocating.
-TEST(ResourceBudget, RendererRefusesTheHugeLegalSceneUpFront) {
+// after 16 s. That frame is now drawn in tiles (tests/tiled_render_test.cpp); what no tiling can
+// make fit, a 16384^2 float image (4 GiB of host memory), is refused before anything is allocated.
+TEST(ResourceBudget, RendererRefusesTheHugeFloatImageUpFront) {
     auto r = test::make_renderer();
     ASSERT_TRUE(r);
     Scene s = frame(16384, 4);
@@ -122,10 +123,10 @@ TEST(ResourceBudget, RendererRefusesTheHugeLegalSceneUpFront) {
     s.objects.push_back(o);
     Material m;
     s.materials.push_back(m);
-    auto image = r->render(s);
+    auto image = r->render_float(s);
     ASSERT_FALSE(image.ok());
     EXPECT_EQ(image.error().kind, ErrorKind::input);
-    EXPECT_NE(image.error().message.find("the frame is too large"), std::string::npos) << image.error().message;
+    EXPECT_NE(image.error().message.find("the image is too large"), std::string::npos) << image.error().message;
     // The renderer is still usable.
     auto small = r->render(frame(16, 1));
     EXPECT_TRUE(small.ok());

@@ -292,6 +292,61 @@ Result<ImageF> decode_exr(const std::filesystem::path& path, const std::vector<u
     if (grey && has_chroma)
         return input_error(path.string() + ": luminance/chroma EXR (Y, RY, BY) is not supported");
 
+    // The pixels must be in the file before the image is allocated: a small header may declare
+    // 16384 x 8192 (2 GiB of float RGBA) and hold no pixels. So the chunk offset table (8 bytes a
+    // chunk) must fit in the file, and every chunk's offset and packed size must lie inside it;
+    // OpenEXRCore checks each chunk it is asked about against the file size.
+    int32_t chunk_count = 0;
+    rv = exr_get_chunk_count(r.ctx, 0, &chunk_count);
+    if (rv != EXR_ERR_SUCCESS || chunk_count <= 0) return invalid(path, r, rv, "chunk count");
+    if (uint64_t(chunk_count) * 8 > bytes.size())
+        return input_error(path.string() + ": invalid EXR file (declares " + std::to_string(w) + "x" + std::to_string(hh) +
+                           " pixels in " + std::to_string(chunk_count) + " chunks, but the file's " +
+                           std::to_string(bytes.size()) + " bytes cannot hold their offset table)");
+    int32_t lines = 0;
+    uint32_t tw = 0, th = 0;
+    if (storage == EXR_STORAGE_SCANLINE) {
+        rv = exr_get_scanlines_per_chunk(r.ctx, 0, &lines);
+        if (rv != EXR_ERR_SUCCESS || lines <= 0) return invalid(path, r, rv, "scanlines per chunk");
+    } else {
+        exr_tile_level_mode_t level = EXR_TILE_ONE_LEVEL;
+        exr_tile_round_mode_t round = EXR_TILE_ROUND_DOWN;
+        rv = exr_get_tile_descriptor(r.ctx, 0, &tw, &th, &level, &round);
+        if (rv != EXR_ERR_SUCCESS || tw == 0 || th == 0) return invalid(path, r, rv, "tile description");
+    }
+    // Level 0 (full resolution) of any level mode: tiles of tw x th from the window's corner.
+    const int64_t nx = tw ? (w + tw - 1) / tw : 0, ny = th ? (hh + th - 1) / th : 0;
+    // Calls f(chunk info, x, y) for every chunk of the full-resolution image, in file order.
+    const auto for_each_chunk = [&](auto&& f) -> Status {
+        if (storage == EXR_STORAGE_SCANLINE) {
+            for (int64_t y = dw.min.y; y <= dw.max.y; y += lines) {
+                exr_chunk_info_t cinfo{};
+                const exr_result_t e = exr_read_scanline_chunk_info(r.ctx, 0, int(y), &cinfo);
+                if (e != EXR_ERR_SUCCESS) return invalid(path, r, e, "chunk at line " + std::to_string(y));
+                if (Status s = f(cinfo, int(int64_t(cinfo.start_x) - dw.min.x), int(int64_t(cinfo.start_y) - dw.min.y)); !s)
+                    return s;
+            }
+        } else {
+            for (int64_t ty = 0; ty < ny; ++ty)
+                for (int64_t tx = 0; tx < nx; ++tx) {
+                    exr_chunk_info_t cinfo{};
+                    const exr_result_t e = exr_read_tile_chunk_info(r.ctx, 0, int(tx), int(ty), 0, 0, &cinfo);
+                    if (e != EXR_ERR_SUCCESS)
+                        return invalid(path, r, e, "tile " + std::to_string(tx) + "," + std::to_string(ty));
+                    if (Status s = f(cinfo, int(tx * tw), int(ty * th)); !s) return s;
+                }
+        }
+        return Ok{};
+    };
+    if (Status s = for_each_chunk([&](const exr_chunk_info_t& cinfo, int, int) -> Status {
+            if (cinfo.data_offset > bytes.size() || cinfo.packed_size > bytes.size() - cinfo.data_offset)
+                return invalid(path, r, EXR_ERR_SUCCESS,
+                               "chunk at line " + std::to_string(cinfo.start_y) + " runs past the end of the file");
+            return Ok{};
+        });
+        !s)
+        return s.error();
+
     ImageF image;
     try {
         image = ImageF(int(w), int(hh));
@@ -304,40 +359,9 @@ Result<ImageF> decode_exr(const std::filesystem::path& path, const std::vector<u
     exr_decode_pipeline_t decoder = EXR_DECODE_PIPELINE_INITIALIZER;
     bool initialised = false;
     std::vector<float> scratch;
-    Status status = Ok{};
-    if (storage == EXR_STORAGE_SCANLINE) {
-        int32_t lines = 0;
-        rv = exr_get_scanlines_per_chunk(r.ctx, 0, &lines);
-        if (rv != EXR_ERR_SUCCESS || lines <= 0) return invalid(path, r, rv, "scanlines per chunk");
-        for (int64_t y = dw.min.y; y <= dw.max.y && status; y += lines) {
-            exr_chunk_info_t cinfo{};
-            rv = exr_read_scanline_chunk_info(r.ctx, 0, int(y), &cinfo);
-            if (rv != EXR_ERR_SUCCESS) {
-                status = invalid(path, r, rv, "chunk at line " + std::to_string(y));
-                break;
-            }
-            status = decode_chunk(path, r, cinfo, int(int64_t(cinfo.start_x) - dw.min.x),
-                                  int(int64_t(cinfo.start_y) - dw.min.y), grey, image, decoder, initialised, scratch);
-        }
-    } else {
-        uint32_t tw = 0, th = 0;
-        exr_tile_level_mode_t level = EXR_TILE_ONE_LEVEL;
-        exr_tile_round_mode_t round = EXR_TILE_ROUND_DOWN;
-        rv = exr_get_tile_descriptor(r.ctx, 0, &tw, &th, &level, &round);
-        if (rv != EXR_ERR_SUCCESS || tw == 0 || th == 0) return invalid(path, r, rv, "tile description");
-        // Level 0 (full resolution) of any level mode: tiles of tw x th from the window's corner.
-        const int64_t nx = (w + tw - 1) / tw, ny = (hh + th - 1) / th;
-        for (int64_t ty = 0; ty < ny && status; ++ty)
-            for (int64_t tx = 0; tx < nx && status; ++tx) {
-                exr_chunk_info_t cinfo{};
-                rv = exr_read_tile_chunk_info(r.ctx, 0, int(tx), int(ty), 0, 0, &cinfo);
-                if (rv != EXR_ERR_SUCCESS) {
-                    status = invalid(path, r, rv, "tile " + std::to_string(tx) + "," + std::to_string(ty));
-                    break;
-                }
-                status = decode_chunk(path, r, cinfo, int(tx * tw), int(ty * th), grey, image, decoder, initialised, scratch);
-            }
-    }
+    Status status = for_each_chunk([&](const exr_chunk_info_t& cinfo, int x, int y) {
+        return decode_chunk(path, r, cinfo, x, y, grey, image, decoder, initialised, scratch);
+    });
     if (initialised) exr_decoding_destroy(r.ctx, &decoder);
     if (!status) return status.error();
     if (grey)

@@ -104,6 +104,7 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect
 
 struct Renderer::Impl {
     std::unique_ptr<vk::Context> ctx;
+    uint32_t max_tile = 0; // RendererOptions::max_tile
     std::unique_ptr<vk::PipelineCache> cache;
     VkShaderModule vert[3]{}, frag[3]{}; // indexed by Shading
     VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
@@ -128,6 +129,8 @@ struct Renderer::Impl {
     VariantKey key; // of the last light set (they differ only in light counts and forms)
     gpu::GlintFrame frame{};
     VkClearColorValue background{};
+    VkExtent2D image_extent{}; // the whole image; the targets are one tile of it
+    TilePlan tiles;
     vk::Buffer flat_vertices, vertices, indices, lights, light_sets, materials;
     // One draw per shading mode in the scene, and for Phong one per light rectangle when light
     // culling splits the image.
@@ -249,9 +252,9 @@ struct Renderer::Impl {
         WorldMesh world = build_world(scene);
         auto data = build_frame_data(scene, world);
         if (!data) return data.error();
-        if (Status s = check_frame_budget(scene, estimate_frame(scene, *data, t == Target::rgba32f),
-                                          device_memory_limits(ctx->physical, ctx->memory)); !s)
-            return s;
+        auto tile_plan = plan_tiles(scene, *data, t == Target::rgba32f, device_memory_limits(ctx->physical, ctx->memory),
+                                    max_tile);
+        if (!tile_plan) return tile_plan.error();
         FrameData& fd = *data;
 
         // The lights each part of the image needs (Phong; render/light_tiles.h). Without culling,
@@ -420,7 +423,10 @@ struct Renderer::Impl {
             draws.push_back(d);
         }
         if (draws.empty()) key = make_variant_key(r, r.shading, fd.forms, t == Target::rgba32f, lights_in_uniform);
-        ensure_targets({uint32_t(r.width), uint32_t(r.height)}, color_format(key), key.msaa4);
+        tiles = *tile_plan;
+        image_extent = {uint32_t(r.width), uint32_t(r.height)};
+        ensure_targets({std::min(image_extent.width, tiles.tile), std::min(image_extent.height, tiles.tile)},
+                       color_format(key), key.msaa4);
 
         frame = fd.frame;
         // The shaders write alpha 1, so a transparent clear leaves alpha 0 where nothing was drawn
@@ -436,12 +442,18 @@ struct Renderer::Impl {
         stats.lights = fd.forms.counts.total();
         stats.pipeline_created = created;
         stats.light_rects = uint32_t(plan.rects.size());
+        stats.tiles = tiles.count();
         stats.pipelines_used = uint32_t(used.size());
         stats.lights_per_pixel = plan.lights_per_pixel_kept;
         return Ok{};
     }
 
-    void record(VkCommandBuffer cmd) {
+    // Records the pass that draws the tile whose top-left pixel is `origin` in the image. The
+    // viewport is the whole image's, moved by -origin, so every vertex lands at its untiled window
+    // position minus a whole number of pixels: coverage is the untiled frame's; interpolated values
+    // may round differently by an ulp (lavapipe sets up attribute planes relative to the
+    // framebuffer's origin), which moves a few values per 10^5 by 1/255.
+    void record(VkCommandBuffer cmd, VkOffset2D origin) {
         const VkImageLayout color_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         const VkPipelineStageFlags2 color_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
         const VkAccessFlags2 color_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
@@ -480,7 +492,7 @@ struct Renderer::Impl {
         ri.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &ri);
 
-        VkViewport vp{0, 0, float(targets.extent.width), float(targets.extent.height), 0.0f, 1.0f};
+        VkViewport vp{-float(origin.x), -float(origin.y), float(image_extent.width), float(image_extent.height), 0.0f, 1.0f};
         vkCmdSetViewport(cmd, 0, 1, &vp);
         if (!draws.empty()) {
             vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -497,8 +509,14 @@ struct Renderer::Impl {
                 vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
                 bound_vertices = vb;
             }
+            // The draw's scissor (image coordinates) within this tile, in the tile's coordinates.
+            const int32_t x0 = std::max(d.scissor.offset.x, origin.x), y0 = std::max(d.scissor.offset.y, origin.y);
+            const int32_t x1 = std::min<int32_t>(d.scissor.offset.x + int32_t(d.scissor.extent.width), origin.x + int32_t(targets.extent.width));
+            const int32_t y1 = std::min<int32_t>(d.scissor.offset.y + int32_t(d.scissor.extent.height), origin.y + int32_t(targets.extent.height));
+            if (x1 <= x0 || y1 <= y0) continue;
+            const VkRect2D scissor{{x0 - origin.x, y0 - origin.y}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 1, &d.light_offset);
-            vkCmdSetScissor(cmd, 0, 1, &d.scissor);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
             vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, 0, 0);
         }
         vkCmdEndRendering(cmd);
@@ -509,8 +527,20 @@ struct Renderer::Impl {
         if (!prepared) return runtime_error("draw() called before prepare()");
         if (want != target) return runtime_error("draw(): the image type does not match the prepared target");
         auto t0 = Clock::now();
-        vk::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) { record(cmd); });
-        vk::read_rows(*ctx, targets.readback, targets.layout, out);
+        if (tiles.count() == 1) {
+            vk::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) { record(cmd, {0, 0}); });
+            vk::read_rows(*ctx, targets.readback, targets.layout, out);
+        } else {
+            const size_t bpp = targets.layout.bytes_per_pixel, pitch = size_t(image_extent.width) * bpp;
+            for (uint32_t ty = 0; ty < tiles.rows; ++ty)
+                for (uint32_t tx = 0; tx < tiles.columns; ++tx) {
+                    const VkOffset2D origin{int32_t(tx * tiles.tile), int32_t(ty * tiles.tile)};
+                    vk::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) { record(cmd, origin); });
+                    vk::read_rect(*ctx, targets.readback, targets.layout, image_extent.width - uint32_t(origin.x),
+                                  image_extent.height - uint32_t(origin.y),
+                                  static_cast<uint8_t*>(out) + size_t(origin.y) * pitch + size_t(origin.x) * bpp, pitch);
+                }
+        }
         stats.draw_ms = ms_since(t0);
         return Ok{};
     }
@@ -524,6 +554,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& option
     if (!ctx) return ctx.error();
     auto impl = std::make_unique<Impl>();
     impl->ctx = std::move(ctx.value());
+    impl->max_tile = options.max_tile;
     impl->cache = std::make_unique<vk::PipelineCache>(
         *impl->ctx, options.pipeline_cache, options.cache_dir.empty() ? vk::default_cache_dir() : options.cache_dir);
     const vk::Context& c = *impl->ctx;
@@ -554,14 +585,14 @@ Status Renderer::prepare(const Scene& scene, Target target) {
 }
 
 Result<Image8> Renderer::draw8() {
-    Image8 img(int(impl_->targets.extent.width), int(impl_->targets.extent.height));
+    Image8 img(int(impl_->image_extent.width), int(impl_->image_extent.height));
     Status s = impl_->draw(img.rgba.data(), Target::rgba8);
     if (!s) return s.error();
     return img;
 }
 
 Result<ImageF> Renderer::draw_float() {
-    ImageF img(int(impl_->targets.extent.width), int(impl_->targets.extent.height));
+    ImageF img(int(impl_->image_extent.width), int(impl_->image_extent.height));
     Status s = impl_->draw(img.rgba.data(), Target::rgba32f);
     if (!s) return s.error();
     return img;

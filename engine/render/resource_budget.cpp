@@ -6,16 +6,19 @@
 
 namespace glint {
 
-FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool float_target) {
+FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool float_target, uint32_t tile) {
     const RenderSettings& r = scene.render;
-    const uint64_t pixels = uint64_t(std::max(r.width, 0)) * uint64_t(std::max(r.height, 0));
+    const uint64_t w = uint64_t(std::max(r.width, 0)), h = uint64_t(std::max(r.height, 0));
+    const uint64_t pixels = w * h;
+    const uint64_t target_pixels = tile ? std::min<uint64_t>(w, tile) * std::min<uint64_t>(h, tile) : pixels;
     const uint64_t samples = r.msaa == 4 ? 4 : 1;
     const uint64_t bpp = float_target ? 16 : 4;
     FrameFootprint f;
-    f.color = pixels * bpp;
-    f.msaa_color = samples > 1 ? pixels * bpp * samples : 0;
-    f.depth = pixels * 4 * samples;
-    f.readback = pixels * bpp;
+    f.color = target_pixels * bpp;
+    f.msaa_color = samples > 1 ? target_pixels * bpp * samples : 0;
+    f.depth = target_pixels * 4 * samples;
+    f.readback = target_pixels * bpp;
+    f.image = pixels * bpp;
     const uint64_t vertex_bytes = data.vertices.size() * sizeof(gpu::Vertex) + data.flat_vertices.size() * sizeof(gpu::FlatVertex);
     const uint64_t index_bytes =
         (data.flat_indices.size() + data.gouraud_indices.size() + data.phong_indices.size()) * sizeof(uint32_t);
@@ -90,6 +93,10 @@ Status check_frame_budget(const Scene& scene, const FrameFootprint& f, const Dev
                            format_bytes(f.device_bytes()) + " of device memory (" + parts + "), at most " +
                            format_bytes(max_frame_device_bytes) + "; reduce the image size, msaa or tessellation");
     }
+    if (f.image > max_image_bytes)
+        return input_error(source + ": the image is too large: " + size + " is " + format_bytes(f.image) + " as " +
+                           (f.image == uint64_t(r.width) * uint64_t(r.height) * 16 ? "float" : "8-bit") +
+                           " RGBA, at most " + format_bytes(max_image_bytes) + "; reduce the image size");
     if (f.light_evaluations > max_light_evaluations) {
         char count[32];
         std::snprintf(count, sizeof count, "%.2g", double(f.light_evaluations));
@@ -99,6 +106,27 @@ Status check_frame_budget(const Scene& scene, const FrameFootprint& f, const Dev
                            "; reduce the image size, the lights' samples, or use gouraud or flat shading");
     }
     return Ok{};
+}
+
+Result<TilePlan> plan_tiles(const Scene& scene, const FrameData& data, bool float_target,
+                            const DeviceMemoryLimits& device, uint32_t max_tile) {
+    const uint32_t w = uint32_t(std::max(scene.render.width, 1)), h = uint32_t(std::max(scene.render.height, 1));
+    const auto plan = [&](uint32_t tile) {
+        return TilePlan{tile, (w + tile - 1) / tile, (h + tile - 1) / tile};
+    };
+    uint32_t cap = max_tile > 0 ? std::max<uint32_t>(max_tile / 64 * 64, 64) : 0;
+    if (cap == 0 || cap >= std::max(w, h)) {
+        Status whole = check_frame_budget(scene, estimate_frame(scene, data, float_target), device);
+        if (whole) return plan(std::max(w, h));
+        cap = cap ? std::min(cap, 4096u) : 4096u;
+    }
+    Status last = Ok{};
+    for (uint32_t tile = cap; tile >= 64; tile = tile > 256 ? tile / 2 : tile - 64) {
+        last = check_frame_budget(scene, estimate_frame(scene, data, float_target, tile), device);
+        if (last) return plan(tile);
+        if (tile <= 256 && max_tile == 0) break; // smaller tiles would not change what is too big
+    }
+    return last.error();
 }
 
 } // namespace glint

@@ -30,7 +30,16 @@ namespace glint {
 //   for Phong, per vertex for Gouraud, per polygon for flat, times the point lights after area
 //   lights are expanded. lavapipe evaluates on the order of 1e9 a second on 2 cores, so this
 //   bounds a frame at minutes, not hours.
+// - The image itself (host memory, what the caller gets back and encodes): 2 GiB, a 16384^2 RGBA8
+//   image (1 GiB) or a float one up to 11585^2. Encoding makes a copy of about the same size.
+// - Tiles: when a whole frame's targets do not fit (the first two limits), the frame is drawn in
+//   square tiles of 4096, 2048, ... 256 pixels, the largest that fits, into targets of that size,
+//   the viewport staying the whole image's, shifted. So 16384^2 with 4x MSAA renders, in 4096^2
+//   tiles. A tiled frame matches one pass to 1/255 in a few values per 10^5 (lavapipe re-rounds an
+//   interpolated value now and then when the framebuffer's origin moves), which is why glint tiles
+//   only what one pass cannot draw.
 inline constexpr uint64_t max_frame_device_bytes = uint64_t(6) << 30;
+inline constexpr uint64_t max_image_bytes = uint64_t(2) << 30;
 inline constexpr uint64_t max_light_evaluations = uint64_t(1) << 38;
 
 struct FrameFootprint {
@@ -38,6 +47,7 @@ struct FrameFootprint {
     uint64_t msaa_color = 0; // the multisampled colour target (msaa 4)
     uint64_t depth = 0;      // D32, with the colour's sample count
     uint64_t readback = 0;   // host-visible copy of the colour target
+    uint64_t image = 0;      // the whole image in host memory (not device memory)
     uint64_t meshes = 0;     // vertex and index buffers
     uint64_t largest_buffer = 0; // the larger of the vertex and the index buffer
     uint64_t other = 0;      // lights, materials
@@ -46,7 +56,8 @@ struct FrameFootprint {
     uint64_t device_bytes() const { return color + msaa_color + depth + readback + meshes + other; }
 };
 
-FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool float_target);
+// Targets sized for tiles of at most tile x tile pixels (0: the whole image).
+FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool float_target, uint32_t tile = 0);
 
 // What the device can give: 0 where unknown (then only the fixed limits apply).
 struct DeviceMemoryLimits {
@@ -58,6 +69,20 @@ DeviceMemoryLimits device_memory_limits(VkPhysicalDevice physical, const VkPhysi
 
 // Ok, or an input error starting with the scene's source that says which part is too big.
 Status check_frame_budget(const Scene& scene, const FrameFootprint& footprint, const DeviceMemoryLimits& device);
+
+// How a frame is split: tiles of `tile` pixels a side (the last row and column may be cut), or
+// one pass when `tile` covers the image.
+struct TilePlan {
+    uint32_t tile = 0;
+    uint32_t columns = 1, rows = 1;
+    uint32_t count() const { return columns * rows; }
+};
+// The whole image when its footprint passes check_frame_budget, else the largest tile (4096,
+// 2048, ..., 256) whose footprint does; `max_tile` > 0 caps the side (rounded down to a multiple of
+// 64, at least 64). The Status is the budget check of the plan chosen (the smallest tile's when
+// none passes), so a frame too large even in tiles is refused with its reason.
+Result<TilePlan> plan_tiles(const Scene& scene, const FrameData& data, bool float_target,
+                            const DeviceMemoryLimits& device, uint32_t max_tile);
 
 // "1.5 GiB", "320 MiB", "12 KiB": for the messages.
 std::string format_bytes(uint64_t bytes);

@@ -75,4 +75,19 @@ void read_rows(const Context& ctx, const Buffer& buffer, const ReadbackLayout& l
     for (uint32_t y = 0; y < l.height; ++y) std::memcpy(dst + y * row, src + size_t(y) * l.row_pitch, row);
 }
 
+void read_rect(const Context& ctx, const Buffer& buffer, const ReadbackLayout& l, uint32_t width, uint32_t height,
+               void* out, size_t out_pitch) {
+    if (!buffer.coherent) {
+        VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+        range.memory = buffer.memory;
+        range.size = VK_WHOLE_SIZE;
+        VK_CHECK(vkInvalidateMappedMemoryRanges(ctx.device, 1, &range));
+    }
+    const auto* src = static_cast<const uint8_t*>(buffer.mapped);
+    auto* dst = static_cast<uint8_t*>(out);
+    const size_t row = size_t(std::min(width, l.width)) * l.bytes_per_pixel;
+    for (uint32_t y = 0; y < std::min(height, l.height); ++y)
+        std::memcpy(dst + y * out_pitch, src + size_t(y) * l.row_pitch, row);
+}
+
 } // namespace glint::vk

@@ -22,4 +22,9 @@ void record_readback(VkCommandBuffer cmd, const Image& image, const Buffer& buff
 // After the submission has completed: copies the rows into `out` (width*height*bpp bytes).
 void read_rows(const Context& ctx, const Buffer& buffer, const ReadbackLayout& layout, void* out);
 
+// After the submission has completed: copies the top-left `width` x `height` pixels of the
+// buffer into `out`, whose rows are `out_pitch` bytes apart (a tile into the whole image).
+void read_rect(const Context& ctx, const Buffer& buffer, const ReadbackLayout& layout, uint32_t width,
+               uint32_t height, void* out, size_t out_pitch);
+
 } // namespace glint::vk

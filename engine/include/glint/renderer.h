@@ -22,6 +22,12 @@ struct RendererOptions {
     DeviceOptions device;
     bool pipeline_cache = true;            // persist VkPipelineCache (not on lavapipe: see pipeline.h)
     std::filesystem::path cache_dir;       // empty: vk::default_cache_dir()
+    // Render in tiles of at most this many pixels a side (rounded down to a multiple of 64, at
+    // least 64), each into small targets, read back into the one image: less device memory, and
+    // the untiled frame's bytes except a few values per 10^5 that move by 1/255 (lavapipe's
+    // interpolation is relative to the framebuffer's origin; tests/tiled_render_test.cpp). 0: tiles
+    // only when a whole frame's targets would not fit the device (render/resource_budget.h).
+    uint32_t max_tile = 0;
 };
 
 struct FrameStats {
@@ -31,6 +37,7 @@ struct FrameStats {
     uint32_t lights = 0;     // punctual lights after area expansion
     bool pipeline_created = false; // this prepare built a new pipeline (else it came from the cache)
     uint32_t light_rects = 1;      // draws the image is split into by light culling (1: none)
+    uint32_t tiles = 1;            // render passes the image was drawn in (1: untiled)
     uint32_t pipelines_used = 1;   // pipeline variants a frame draws with
     double lights_per_pixel = 0;   // light evaluations per pixel after culling (Phong), tile average
 };

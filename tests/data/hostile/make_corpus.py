@@ -106,10 +106,13 @@ put(S + "too_many_lights.json", scene(lights=[{"type": "point", "position": [1, 
 put(S + "light_samples_over.json",
     scene(lights=[{"type": "area", "center": [0, 2, 0], "u": [1, 0, 0], "v": [0, 0, 1], "samples": [64, 64]}] * 17),
     RENDER, 2, "point samples")
-# Legal in every field, too big together: refused before any allocation (resource_budget.h).
+# Legal in every field, too big together: refused before any allocation (resource_budget.h). As a
+# PNG this frame is drawn in 4096^2 tiles (minutes of work, so not run here; tests/tiled_render_test
+# covers tiling); as a float image it is 4 GiB of host memory, which no tiling reduces.
 put(S + "huge_frame_msaa.json",
     scene(image={"width": 16384, "height": 16384}, render={"msaa": 4},
-          objects=[{"shape": {"type": "sphere", "segments": 2048, "rings": 2048}}]), RENDER, 2, "the frame is too large")
+          objects=[{"shape": {"type": "sphere", "segments": 2048, "rings": 2048}}]),
+    "render {file} -o {out}.exr", 2, "the image is too large")
 put(S + "huge_work_phong.json",
     scene(image={"width": 8192, "height": 8192},
           lights=[{"type": "area", "center": [0, 2, 0], "u": [1, 0, 0], "v": [0, 0, 1], "samples": [64, 64]}] * 15),
@@ -559,6 +562,9 @@ ex("uint_channel.exr", exr(4, 4, channels=(("R", 0),)), "uint")
 # F3 for EXR: a legal header declaring 16384 x 8192 with no pixels, against a 4x4 image: the sizes
 # differ by the headers, so diff answers 3 without decoding.
 put(E + "large_declared.exr", exr(16384, 8192, window=(0, 0, 16383, 8191)), DIFF_EXR, 3, "sizes differ")
+# The fuzzers' finding: the same file against itself. The sizes agree, so it is decoded; its 331
+# bytes cannot hold the 8192 chunk offsets, which is checked before the 2 GiB image is allocated.
+rows.append((E + "large_declared.exr", "diff {file} {file}", 4, "cannot hold their offset table"))
 
 # ---- the table -----------------------------------------------------------------------------------
 

@@ -842,7 +842,8 @@ std::string mesh_object(const std::string& path) {
 }
 
 TEST(SceneJson, RejectsMeshWithoutLoader) {
-    EXPECT_EQ(error_of(mesh_object("models/x.gltf")), "t.json: objects[0].mesh: model files are not supported yet");
+    EXPECT_EQ(error_of(mesh_object("models/x.gltf")), "t.json: objects[0].mesh: cannot load model files here: this reader was given no model loader "
+              "(LoadOptions::model_loader)");
 }
 
 // A one-triangle model with one material, one light and a camera, as a model loader returns it.
@@ -949,7 +950,7 @@ TEST(SceneJson, RejectsMeshPathEscapingTheSceneFolder) {
     EXPECT_TRUE(Contains(error_of(mesh_object("models/../../secret.gltf")), "objects[0].mesh: must stay inside"));
     EXPECT_TRUE(Contains(error_of(mesh_object("models/..")), "objects[0].mesh: names the scene's folder itself"));
     // Inside the folder `..` is fine: this one reaches the no-loader error.
-    EXPECT_TRUE(Contains(error_of(mesh_object("models/../x.gltf")), "model files are not supported yet"));
+    EXPECT_TRUE(Contains(error_of(mesh_object("models/../x.gltf")), "cannot load model files"));
 }
 
 TEST(SceneJson, RejectsMeshUriWithScheme) {

@@ -28,8 +28,9 @@ std::string configuration_label(const Configuration& config);
 std::string shading_summary(const Scene& scene);
 
 // Work model (deterministic, in units of one lighting evaluation of one light): the model
-// evaluations a variant makes (flat: 3 vertices per triangle, Gouraud: once per vertex, Phong:
-// once per covered pixel; each times the punctual light count) plus rasterisation (0.1 per
+// evaluations a variant pays for (flat: 3 per triangle: the model runs once, at the triangle's lit
+// corner, but llvmpipe shades vertices in SIMD lanes that all run the branch when one takes it;
+// Gouraud: once per vertex; Phong: once per covered pixel; each times the punctual light count) plus rasterisation (0.1 per
 // covered pixel, 1 per triangle). It ranks configurations by cost for --quality auto and for tests;
 // measured times are reported beside it. `covered_pixels` comes from a probe (the ground truth's
 // coverage).

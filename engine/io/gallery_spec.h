@@ -2,7 +2,7 @@
 //
 //   {"title": "...", "columns": 4, "cell": [256, 256],
 //    "entries": [{"scene": "lecture/x.json", "label": "text", "shading": "gouraud",
-//                 "area_samples": 4, "normals": "average"}, ...]}
+//                 "area_samples": 4, "pattern": "corners"}, ...]}
 //
 // Paths are relative to the gallery file's folder and must stay inside it.
 #pragma once

@@ -393,7 +393,7 @@ ModelOptions parse_model_camera(ObjectReader& r) {
 
 LoadedModel& load_mesh_model(const Json& j, const std::string& path, const ModelOptions& options, Context& ctx) {
     std::filesystem::path resolved = resolve_model_path(j, path, ctx.base_dir);
-    if (!ctx.options.model_loader) fail(path, "model files are not supported yet");
+    if (!ctx.options.model_loader) fail(path, "cannot load model files here: this reader was given no model loader (LoadOptions::model_loader)");
     std::string key = resolved.generic_string() + "\n" + (options.camera_name ? "n" + *options.camera_name : "") +
                       (options.camera_index ? "i" + std::to_string(*options.camera_index) : "");
     auto it = ctx.models.find(key);

@@ -23,8 +23,8 @@ using ModelLoader = std::function<Result<Model>(const std::filesystem::path& res
 
 struct LoadOptions {
     Compat compat = Compat::none; // picks the defaults for values the file leaves out
-    // Unset: parse_scene treats a `mesh` object as an input error ("model files are not supported
-    // yet"); load_scene uses load_model.
+    // Unset: parse_scene treats a `mesh` object as an input error (it cannot load model files);
+    // load_scene uses load_model.
     ModelLoader model_loader;
 };
 

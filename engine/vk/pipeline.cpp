@@ -21,14 +21,6 @@ VkShaderModule create_shader_module(const Context& ctx, const uint32_t* code, si
     return m;
 }
 
-SpecConstants::SpecConstants(std::vector<uint32_t> v) : values(std::move(v)) {
-    for (uint32_t i = 0; i < values.size(); ++i) entries.push_back({i, i * 4u, 4u});
-    spec.mapEntryCount = uint32_t(entries.size());
-    spec.pMapEntries = entries.data();
-    spec.dataSize = values.size() * 4u;
-    spec.pData = values.data();
-}
-
 VkPipeline create_graphics_pipeline(const Context& ctx, VkPipelineCache cache, const GraphicsPipelineDesc& d) {
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
@@ -53,11 +45,7 @@ VkPipeline create_graphics_pipeline(const Context& ctx, VkPipelineCache cache, c
     vp.viewportCount = 1;
     vp.scissorCount = 1;
 
-    VkPipelineRasterizationProvokingVertexStateCreateInfoEXT provoking{
-        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT};
-    provoking.provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
     VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    rs.pNext = d.last_vertex_provoking ? &provoking : nullptr;
     rs.polygonMode = VK_POLYGON_MODE_FILL;
     rs.cullMode = VK_CULL_MODE_NONE;
     rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;

@@ -12,16 +12,6 @@ namespace glint::vk {
 
 VkShaderModule create_shader_module(const Context& ctx, const uint32_t* code, size_t size_bytes);
 
-// Specialization constants as a flat list of 32-bit values with ids 0..n-1 (see glint_shared.h's
-// GLINT_SC_*); `info()` points into this object, so keep it alive while creating the pipeline.
-struct SpecConstants {
-    std::vector<uint32_t> values;
-    std::vector<VkSpecializationMapEntry> entries;
-    VkSpecializationInfo spec{};
-    explicit SpecConstants(std::vector<uint32_t> v);
-    const VkSpecializationInfo* info() const { return &spec; }
-};
-
 struct GraphicsPipelineDesc {
     VkShaderModule vertex = VK_NULL_HANDLE;
     VkShaderModule fragment = VK_NULL_HANDLE;
@@ -32,7 +22,6 @@ struct GraphicsPipelineDesc {
     VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    bool last_vertex_provoking = false; // unused by glint's own variants (flat data is per vertex)
 };
 
 // Dynamic rendering, triangle lists, no culling (back faces are drawn, lit per two_sided),
@@ -52,8 +41,6 @@ public:
     PipelineCache(const PipelineCache&) = delete;
     PipelineCache& operator=(const PipelineCache&) = delete;
     VkPipelineCache handle() const { return cache_; }
-    const std::filesystem::path& file() const { return file_; }
-    bool persistent() const { return persist_; }
 
 private:
     const Context& ctx_;

@@ -1,5 +1,5 @@
 // Images: tightly packed RGBA, top row first, no padding. Image8 is what PNG stores; ImageF holds
-// linear float colour for accuracy work (PFM/EXR, metrics).
+// linear float colour: float renders, what EXR, PFM and 16-bit PNG files hold, and the metrics.
 #pragma once
 
 #include <cstddef>

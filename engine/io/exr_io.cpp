@@ -108,6 +108,8 @@ Status start_read(const std::filesystem::path& path, const std::vector<uint8_t>&
     return Ok{};
 }
 
+constexpr int kMaxChannels = 64;
+
 // Which RGBA slot (0-3) an EXR channel fills, or -1 when glint does not read it.
 int slot_of(const char* name, bool grey) {
     if (!std::strcmp(name, "R")) return 0;
@@ -132,20 +134,27 @@ Status decode_chunk(const std::filesystem::path& path, ReadContext& r, const exr
                                   : exr_decoding_initialize(r.ctx, 0, &cinfo, &decoder);
     if (rv != EXR_ERR_SUCCESS) return invalid(path, r, rv, "chunk at line " + std::to_string(cinfo.start_y));
     initialised = true;
-    const size_t plane = size_t(cinfo.width) * size_t(cinfo.height);
-    scratch.assign(4 * plane, 0.0f);
-    bool filled[4] = {};
+    // Every channel is decoded, each into its own plane: OpenEXRCore 3.1 picks a fast path for
+    // four half channels that writes through every channel's pointer, so a channel glint skips
+    // (decode_to_ptr = nullptr, as the API allows) was a write to address 0 (found by the fuzzer:
+    // fuzz/regressions/exr/). The channel count is bounded by the caller.
+    // A channel glint does not read may be subsampled: its plane is its own size.
+    std::vector<size_t> offset(size_t(decoder.channel_count) + 1, 0);
+    for (int16_t c = 0; c < decoder.channel_count; ++c) {
+        const exr_coding_channel_info_t& ch = decoder.channels[c];
+        if (ch.width < 0 || ch.height < 0 || ch.width > cinfo.width || ch.height > cinfo.height)
+            return invalid(path, r, EXR_ERR_SUCCESS, "a channel is larger than its chunk");
+        offset[size_t(c) + 1] = offset[size_t(c)] + size_t(ch.width) * size_t(ch.height);
+    }
+    scratch.assign(std::max<size_t>(offset.back(), 1), 0.0f);
+    int source[4] = {-1, -1, -1, -1}; // the channel each RGBA slot comes from
     for (int16_t c = 0; c < decoder.channel_count; ++c) {
         exr_coding_channel_info_t& ch = decoder.channels[c];
         const int slot = slot_of(ch.channel_name, grey);
-        if (slot < 0 || filled[slot] || ch.height != cinfo.height || ch.width != cinfo.width) {
-            ch.decode_to_ptr = nullptr; // skipped
-            continue;
-        }
-        filled[slot] = true;
-        ch.decode_to_ptr = reinterpret_cast<uint8_t*>(scratch.data() + size_t(slot) * plane);
+        if (slot >= 0 && source[slot] < 0 && ch.width == cinfo.width && ch.height == cinfo.height) source[slot] = c;
+        ch.decode_to_ptr = reinterpret_cast<uint8_t*>(scratch.data() + offset[size_t(c)]);
         ch.user_pixel_stride = int32_t(sizeof(float));
-        ch.user_line_stride = int32_t(size_t(cinfo.width) * sizeof(float));
+        ch.user_line_stride = int32_t(size_t(std::max(ch.width, 1)) * sizeof(float));
         ch.user_data_type = EXR_PIXEL_FLOAT;
         ch.user_bytes_per_element = int16_t(sizeof(float));
     }
@@ -153,8 +162,8 @@ Status decode_chunk(const std::filesystem::path& path, ReadContext& r, const exr
     if (rv == EXR_ERR_SUCCESS) rv = exr_decoding_run(r.ctx, 0, &decoder);
     if (rv != EXR_ERR_SUCCESS) return invalid(path, r, rv, "chunk at line " + std::to_string(cinfo.start_y));
     for (int slot = 0; slot < 4; ++slot) {
-        if (!filled[slot]) continue;
-        const float* src = scratch.data() + size_t(slot) * plane;
+        if (source[slot] < 0) continue;
+        const float* src = scratch.data() + offset[size_t(source[slot])];
         for (int j = 0; j < cinfo.height; ++j)
             for (int i = 0; i < cinfo.width; ++i) image.at(x + i, y + j)[slot] = src[size_t(j) * size_t(cinfo.width) + size_t(i)];
     }
@@ -270,6 +279,11 @@ Result<ImageF> decode_exr(const std::filesystem::path& path, const std::vector<u
     const exr_attr_chlist_t* channels = nullptr;
     rv = exr_get_channels(r.ctx, 0, &channels);
     if (rv != EXR_ERR_SUCCESS || !channels) return invalid(path, r, rv, "channels");
+    // Each channel is decoded into its own float plane of a chunk (decode_chunk), so their number
+    // bounds the scratch memory.
+    if (channels->num_channels > kMaxChannels)
+        return input_error(path.string() + ": EXR has " + std::to_string(channels->num_channels) +
+                           " channels; glint reads files with at most " + std::to_string(kMaxChannels));
     bool has[4] = {}, has_y = false, has_chroma = false;
     std::string names;
     for (int i = 0; i < channels->num_channels; ++i) {

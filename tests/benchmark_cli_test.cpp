@@ -38,6 +38,7 @@ TEST(BenchmarkCli, PrintsOneJsonObjectAndWritesTheImage) {
     // Ranged lights: the culled plan keeps far fewer than 64 evaluations per pixel.
     EXPECT_LT(j.at("lights_per_pixel").get<double>(), 64.0);
     EXPECT_GE(j.at("light_rects").get<int>(), 1);
+    EXPECT_EQ(j.at("tiles").get<int>(), 1);
 }
 
 TEST(BenchmarkCli, RejectsAFrameCountOutOfRangeWithoutWriting) {

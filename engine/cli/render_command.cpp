@@ -412,6 +412,7 @@ int run_render(const std::vector<std::string>& argv) {
         j["lights"] = stats.lights;
         j["lights_per_pixel"] = stats.lights_per_pixel;
         j["light_rects"] = stats.light_rects;
+        j["tiles"] = stats.tiles;
         j["pipelines"] = stats.pipelines_used;
         j["frames"] = benchmark_frames;
         j["median_ms"] = median;
@@ -430,11 +431,12 @@ int run_render(const std::vector<std::string>& argv) {
         // (including lavapipe's shader JIT on a pipeline's first draw), encoding and writing.
         std::string written;
         for (const Output& o : outputs) written += (written.empty() ? " -> " : ", ") + (o.to_stdout ? std::string("stdout") : o.path.string());
-        std::fprintf(info, "%s: %dx%d %s on %s, %u triangles, %u lights; device %.1f ms, prepare %.1f ms, draw %.1f ms, "
+        const std::string tiled = stats.tiles > 1 ? " in " + std::to_string(stats.tiles) + " tiles" : "";
+        std::fprintf(info, "%s: %dx%d %s on %s, %u triangles, %u lights; device %.1f ms, prepare %.1f ms, draw%s %.1f ms, "
                      "write %.1f ms%s\n",
                      args.positional[0].c_str(), scene->render.width, scene->render.height,
                      shading_summary(*scene).c_str(), r.device().name.c_str(), stats.triangles, stats.lights,
-                     create_ms, stats.prepare_ms, stats.draw_ms, write_ms, written.c_str());
+                     create_ms, stats.prepare_ms, tiled.c_str(), stats.draw_ms, write_ms, written.c_str());
     }
     if (args.has("--error")) {
         // Both scopes: interior (silhouette pixels excluded) and image (every pixel, against a

@@ -44,6 +44,14 @@ public:
 
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* index, std::string* warn, std::string* err) override {
+        // Each name costs file-system calls (the symlink walk), so a file naming thousands is
+        // refused (the fuzzers' slow input: 158 mtllib lines took 0.2 s, 3 s on a loaded machine),
+        // and nothing more is looked up once the load is known to fail.
+        if (!violation.empty()) return false;
+        if (++names_tried_ > max_library_names) {
+            violation = "more than " + std::to_string(max_library_names) + " material library names (mtllib)";
+            return false;
+        }
         std::string problem = model_io::uri_problem(name);
         if (!problem.empty()) {
             if (violation.empty()) violation = "mtllib " + json_io::describe(json_io::Json(name)) + ": " + problem;
@@ -77,7 +85,9 @@ public:
     std::vector<std::string> libraries;
 
 private:
+    static constexpr int max_library_names = 64;
     fs::path folder_;
+    int names_tried_ = 0;
 };
 
 dvec3 color3(const tinyobj::real_t* c) { return dvec3(c[0], c[1], c[2]); }

@@ -393,6 +393,9 @@ ob("mtllib_traversal.obj", "mtllib ../../../etc/passwd\n" + QUAD + "f 1 2 3\n", 
 ob("mtllib_absolute.obj", "mtllib /etc/passwd\n" + QUAD + "f 1 2 3\n", "mtllib")
 ob("mtllib_scheme.obj", "mtllib file:///etc/passwd\n" + QUAD + "f 1 2 3\n", "mtllib")
 ob("mtllib_missing.obj", "mtllib no_such.mtl\n" + QUAD + "f 1 2 3\n", "no_such.mtl", 0)
+# The fuzzers' slow input named 158 libraries, each a walk of the file system: at most 64 names.
+ob("mtllib_many_names.obj", "".join("mtllib m%d.mtl\n" % i for i in range(65)) + QUAD + "f 1 2 3\n",
+   "more than 64 material library names")
 put(O + "bad_kd.mtl", "newmtl red\nKd -1 0 0\n", None, 0, "")
 ob("mtl_negative_kd.obj", "mtllib bad_kd.mtl\nusemtl red\n" + QUAD + "f 1 2 3\n", "Kd")
 put(O + "bad_ns.mtl", "newmtl shiny\nNs 1e9\n", None, 0, "")

@@ -6,6 +6,7 @@
 #   P/lib/cmake/glint/glintConfig.cmake      + glintConfigVersion.cmake, glintTargets.cmake
 #   P/share/glint/shaders/lighting.glsl      the lighting model for reuse in other engines, with
 #   P/share/glint/shaders/glint_shared.h     the layouts and constants it shares with C++
+#   P/share/glint/shaders/tone_map.glsl      the tone map operators (khr-pbr-neutral, aces)
 #   P/bin/glint                              the CLI, when built
 #
 # glintConfig.cmake sets GLINT_SHADER_DIR to the shaders folder (add_subdirectory sets it too).
@@ -20,6 +21,7 @@ install(TARGETS glint EXPORT glintTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LI
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl ${PROJECT_SOURCE_DIR}/shaders/glint_shared.h
+              ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl
         DESTINATION ${GLINT_INSTALL_SHADERDIR})
 if(TARGET glint_cli)
   install(TARGETS glint_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -76,6 +76,16 @@ GLINT_CONST uint GLINT_SC_RANGE_MASK = 10u;       // bit i: light i has a range 
 GLINT_CONST uint GLINT_SC_SMOOTH_MASK = 11u;      // bit i: light i is a smooth (KHR) spot (i < 32)
 GLINT_CONST uint GLINT_SC_TINTED = 12u;           // 1: vertex colours tint ka and kd (0: all white)
 GLINT_CONST uint GLINT_SC_MASKED_LIGHTS = 32u;    // lights past this index are classified at run time
+// The output transform (shaders/output_transform.glsl): exposure, tone map, then the clamp to
+// [0,1] unless the target keeps HDR values. Ids from 16 up, apart from the scene's switches above.
+GLINT_CONST uint GLINT_SC_TONE_MAP = 16u;         // GLINT_TONE_MAP_*
+GLINT_CONST uint GLINT_SC_EXPOSURE_SCALE = 17u;   // float 2^EV, multiplies the colour first (1: 0 EV)
+GLINT_CONST uint GLINT_SC_HDR = 18u;              // 1: no clamp (float target for EXR/PFM), 0: clamp to [0,1]
+
+// Tone map operators (shaders/tone_map.glsl, engine/model/tone_map.h).
+GLINT_CONST uint GLINT_TONE_MAP_NONE = 0u;            // identity
+GLINT_CONST uint GLINT_TONE_MAP_KHR_PBR_NEUTRAL = 1u; // Khronos PBR Neutral (the glTF Sample Viewer's default)
+GLINT_CONST uint GLINT_TONE_MAP_ACES = 2u;            // ACES RRT+ODT, Stephen Hill's fit
 
 // Descriptor bindings (set 0).
 GLINT_CONST uint GLINT_BINDING_LIGHTS = 0u;

@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "shade_scene.glsl"
+#include "output_transform.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -23,5 +24,5 @@ void main() {
         m.kd.rgb *= in_tint;
     }
     vec3 c = glint_shade(m, in_position, n);
-    out_color = vec4(clamp(c, 0.0, 1.0), 1.0);
+    out_color = vec4(glint_output_color(c), 1.0);
 }

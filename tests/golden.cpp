@@ -58,8 +58,9 @@ Status promote(const Image8& actual, const fs::path& golden, const fs::path& sid
     fs::path golden = fs::path(GLINT_SOURCE_DIR) / "tests" / "golden" / (name + ".png");
     fs::path sidecar = fs::path(GLINT_SOURCE_DIR) / "tests" / "golden" / (name + ".json");
     fs::path out_dir = fs::path(GLINT_BINARY_DIR) / "test-output" / "golden";
-    fs::create_directories(out_dir);
     fs::path actual_path = out_dir / (name + ".actual.png");
+    // A name may hold a subfolder ("gltf/golden.x.y"): goldens outside the lecture suite's folder.
+    fs::create_directories(actual_path.parent_path());
     (void)write_png(actual_path, actual);
 
     bool update = env_on("GLINT_UPDATE_GOLDENS") && !env_on("CI");

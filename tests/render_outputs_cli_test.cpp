@@ -2,11 +2,14 @@
 // background, -o - and a scene on stdin, --json for render and info, and unknown file types.
 #include "io/image_io.h"
 
+#include "model_test_files.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -74,7 +77,8 @@ TEST_F(RenderOutputs, SixteenBitPngMatchesTheFloatRender) {
     ASSERT_TRUE(p.ok() && f.ok());
     for (size_t i = 0; i < p->rgba.size(); ++i)
         if (i % 4 != 3) {
-            ASSERT_NEAR(p->rgba[i], f->rgba[i], 0.5 / 65535 + 1e-7) << i;
+            // The PFM is HDR; the PNG is display-referred, so clamped.
+            ASSERT_NEAR(p->rgba[i], std::min(f->rgba[i], 1.0f), 0.5 / 65535 + 1e-7) << i;
         }
 }
 
@@ -202,6 +206,78 @@ TEST_F(RenderOutputs, BadOutputOptionsAreUsageErrors) {
         CliRun r = run_cli(render(args));
         EXPECT_EQ(r.code, 2) << args << ": " << r.out;
     }
+}
+
+// A white plane under a directional light of intensity 5: every lit pixel is 5 * N.L in linear
+// colour, far above 1. EXR (half and float) and PFM keep it; PNG, 16-bit included, clamps it.
+class HdrOutputs : public RenderOutputs {
+protected:
+    void SetUp() override {
+        RenderOutputs::SetUp();
+        test::write_file(dir_ / "bright.json", R"({
+  "camera": {"eye": [0, 3, 0.5], "target": [0, 0, 0], "fov_y_deg": 30},
+  "image": {"width": 32, "height": 32},
+  "ambient": [0, 0, 0],
+  "materials": {"white": {"ka": [0, 0, 0], "kd": [1, 1, 1], "ks": [0, 0, 0]}},
+  "objects": [{"shape": {"type": "plane", "size": 4}, "material": "white"}],
+  "lights": [{"type": "directional", "direction": [0, -1, 0], "intensity": 5}]
+})");
+    }
+    std::string bright(const std::string& args) { return "render " + (dir_ / "bright.json").string() + " " + args; }
+};
+
+TEST_F(HdrOutputs, ExrAndPfmKeepALightOfFiveAndPngClampsIt) {
+    const fs::path half = dir_ / "h.exr", full = dir_ / "f.exr", pfm = dir_ / "f.pfm", png = dir_ / "p16.png";
+    ASSERT_EQ(run_cli(bright("-o " + half.string() + " --float " + pfm.string())).code, 0);
+    ASSERT_EQ(run_cli(bright("-o " + full.string() + " --exr-type float")).code, 0);
+    ASSERT_EQ(run_cli(bright("-o " + png.string() + " --png-depth 16")).code, 0);
+    for (const fs::path& p : {half, full, pfm}) {
+        auto img = read_image(p);
+        ASSERT_TRUE(img.ok()) << p;
+        // The image centre looks straight down at the plane: N.L = 1, colour 5.
+        const float* c = img->at(16, 16);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], 5.0f, 1e-3) << p << " channel " << k;
+    }
+    auto p16 = read_image(png);
+    ASSERT_TRUE(p16.ok());
+    EXPECT_EQ(p16->at(16, 16)[0], 1.0f);
+}
+
+TEST_F(HdrOutputs, DiffComparesTwoHdrExrsOnTheirValues) {
+    const fs::path a = dir_ / "a.exr", b = dir_ / "b.exr", c = dir_ / "c.exr";
+    ASSERT_EQ(run_cli(bright("-o " + a.string())).code, 0);
+    ASSERT_EQ(run_cli(bright("-o " + b.string())).code, 0);
+    // +0.1 EV: 5 becomes 5.36, a difference only an unclamped file can show.
+    ASSERT_EQ(run_cli(bright("-o " + c.string() + " --exposure 0.1")).code, 0);
+    CliRun same = run_cli("diff " + a.string() + " " + b.string() + " --fail 0 --hard-fail 0");
+    EXPECT_EQ(same.code, 0) << same.out;
+    CliRun brighter = run_cli("diff " + a.string() + " " + c.string() + " --metric");
+    EXPECT_NE(brighter.code, 0) << brighter.out;
+    EXPECT_NE(brighter.out.find("max abs"), std::string::npos) << brighter.out;
+    auto ia = read_image(a), ic = read_image(c);
+    ASSERT_TRUE(ia.ok() && ic.ok());
+    EXPECT_NEAR(ic->at(16, 16)[0] / ia->at(16, 16)[0], std::exp2(0.1), 2e-3);
+}
+
+TEST_F(HdrOutputs, ToneMapBringsTheLightBackBelowOneInEveryFormat) {
+    const fs::path exr = dir_ / "t.exr";
+    ASSERT_EQ(run_cli(bright("-o " + exr.string() + " --exr-type float --tone-map khr-pbr-neutral")).code, 0);
+    auto img = read_image(exr);
+    ASSERT_TRUE(img.ok());
+    EXPECT_LT(img->at(16, 16)[0], 1.0f);
+    EXPECT_GT(img->at(16, 16)[0], 0.98f); // PBR Neutral at 5: 1 - 0.0576 / (5 + 0.24 - 0.76)
+}
+
+TEST_F(HdrOutputs, BadExposureAndToneMapAreUsageErrorsNamingTheFlag) {
+    const fs::path out = dir_ / "x.png";
+    CliRun e = run_cli(bright("-o " + out.string() + " --exposure 40"));
+    EXPECT_EQ(e.code, 2) << e.out;
+    EXPECT_NE(e.out.find("--exposure"), std::string::npos) << e.out;
+    CliRun t = run_cli(bright("-o " + out.string() + " --tone-map filmic"));
+    EXPECT_EQ(t.code, 2) << t.out;
+    EXPECT_NE(t.out.find("--tone-map"), std::string::npos) << t.out;
+    EXPECT_NE(t.out.find("khr-pbr-neutral"), std::string::npos) << t.out;
+    EXPECT_FALSE(fs::exists(out));
 }
 
 } // namespace

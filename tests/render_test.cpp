@@ -1,5 +1,7 @@
 // The Vulkan pipeline variants against their CPU twin (truth/pipeline_reference.h): each shading
 // mode draws what its definition says, pixel by pixel.
+#include "model/tone_map.h"
+#include "scene/shading_names.h"
 #include "scene/world.h"
 #include "test_util.h"
 #include "truth/pipeline_reference.h"
@@ -335,6 +337,77 @@ TEST(Render, SrgbOutputEncodesTheLinearColour) {
                 ++checked;
             }
     EXPECT_GT(checked, 1000);
+}
+
+// The output transform (shaders/output_transform.glsl) on the GPU against the twin's
+// display_color, with a light bright enough to put the sphere's highlight far above 1.
+TEST(Render, ExposureAndToneMapMatchTheTwinInPhongAndGouraud) {
+    for (ToneMap op : {ToneMap::none, ToneMap::khr_pbr_neutral, ToneMap::aces})
+        for (Shading sh : {Shading::phong, Shading::gouraud}) {
+            Scene s = sphere_scene(sh);
+            s.lights[0].diffuse = s.lights[0].specular = dvec3(3.0);
+            s.render.exposure = 0.5;
+            s.render.tone_map = op;
+            const std::string what = std::string(tone_map_name(op)) + " " + shading_name(sh);
+            Comparison c = gpu_against_twin(s, what.c_str());
+            EXPECT_GT(c.pixels, 10000u) << what;
+            // As the untransformed modes above: the operators are smooth, and their float
+            // evaluation is within 1e-5 of double (ToneMapGpu).
+            EXPECT_LT(c.mean_error, 2e-6) << what;
+            EXPECT_LT(c.max_error, 2e-4) << what;
+        }
+}
+
+TEST(Render, HdrKeepsValuesAboveOneThatTheFloatRenderClamps) {
+    auto r = test::make_renderer();
+    ASSERT_TRUE(r);
+    Scene s = sphere_scene(Shading::phong);
+    s.lights[0].diffuse = s.lights[0].specular = dvec3(5.0);
+    auto clamped = r->render_float(s);
+    ASSERT_TRUE(clamped.ok()) << clamped.error().message;
+    auto hdr = r->render_hdr(s);
+    ASSERT_TRUE(hdr.ok()) << hdr.error().message;
+    float peak = 0;
+    size_t above = 0;
+    for (int y = 0; y < s.render.height; ++y)
+        for (int x = 0; x < s.render.width; ++x)
+            for (int k = 0; k < 3; ++k) {
+                const float h = hdr->at(x, y)[k], c = clamped->at(x, y)[k];
+                peak = std::max(peak, h);
+                above += h > 1.0f;
+                ASSERT_EQ(std::min(h, 1.0f), c) << x << "," << y; // the same render, less the clamp
+            }
+    EXPECT_GT(peak, 3.0f);
+    EXPECT_GT(above, 1000u);
+    // A tone map brings HDR back into [0,1] by itself.
+    s.render.tone_map = ToneMap::khr_pbr_neutral;
+    auto mapped = r->render_hdr(s);
+    ASSERT_TRUE(mapped.ok()) << mapped.error().message;
+    float mapped_peak = 0;
+    for (float v : mapped->rgba) mapped_peak = std::max(mapped_peak, v);
+    EXPECT_LE(mapped_peak, 1.0f);
+    EXPECT_GT(mapped_peak, 0.9f);
+    EXPECT_EQ(r->validation_messages(), 0u);
+}
+
+// 0 EV and none must leave the 8-bit image exactly as the plain clamp made it: the same variant.
+TEST(Render, DefaultOutputTransformKeepsEightBitBytes) {
+    auto r = test::make_renderer();
+    ASSERT_TRUE(r);
+    Scene s = sphere_scene(Shading::phong);
+    auto a = r->render(s);
+    ASSERT_TRUE(a.ok());
+    s.render.exposure = 0.0;
+    s.render.tone_map = ToneMap::none;
+    const size_t pipelines = r->pipeline_count();
+    auto b = r->render(s);
+    ASSERT_TRUE(b.ok());
+    EXPECT_EQ(r->pipeline_count(), pipelines);
+    EXPECT_EQ(a->rgba, b->rgba);
+    s.render.exposure = 1e-3; // any other exposure is another pipeline
+    auto c = r->render(s);
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(r->pipeline_count(), pipelines + 1);
 }
 
 } // namespace

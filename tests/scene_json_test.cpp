@@ -71,7 +71,7 @@ TEST(SceneJson, ParsesIssueExampleWithExactValues) {
       "render": {"shading": "gouraud", "specular": "blinn", "viewer": "infinite", "msaa": 4,
                  "two_sided": true, "flat_convention": "provoking", "gouraud_specular": false,
                  "clamp_vertex_colors": true, "area_samples": 12, "srgb": true, "light_culling": false,
-                 "light_cutoff": 1.5},
+                 "light_cutoff": 1.5, "exposure": -1.5, "tone_map": "aces"},
       "ambient": [0.2,0.2,0.2],
       "materials": {"red": {"ka": [0.3,0.08,0.06], "kd": [0.8,0.2,0.15], "ks": [0.6,0.6,0.6], "ke": 0.1, "shininess": 40}},
       "objects": [
@@ -109,6 +109,8 @@ TEST(SceneJson, ParsesIssueExampleWithExactValues) {
     EXPECT_TRUE(s.render.srgb);
     EXPECT_FALSE(s.render.light_culling);
     EXPECT_EQ(s.render.light_cutoff, 1.5);
+    EXPECT_EQ(s.render.exposure, -1.5);
+    EXPECT_EQ(s.render.tone_map, ToneMap::aces);
     expect_vec3(s.global_ambient, dvec3(0.2));
 
     ASSERT_EQ(s.materials.size(), 1u);
@@ -186,6 +188,11 @@ TEST(SceneJson, AppliesGlintDefaultsToAMinimalScene) {
     EXPECT_EQ(s.render.flat_convention, FlatConvention::centroid);
     EXPECT_FALSE(s.render.clamp_vertex_colors);
     EXPECT_EQ(s.render.msaa, 1);
+    EXPECT_EQ(s.render.exposure, 0.0);
+    EXPECT_EQ(s.render.tone_map, ToneMap::none);
+    // The struct's defaults are the file's (an embedder's Scene renders as a minimal file does).
+    EXPECT_EQ(s.render.exposure, RenderSettings{}.exposure);
+    EXPECT_EQ(s.render.tone_map, RenderSettings{}.tone_map);
     expect_vec3(s.global_ambient, dvec3(0.05));
     ASSERT_EQ(s.materials.size(), 1u);
     EXPECT_EQ(s.materials[0].name, "default");
@@ -449,6 +456,13 @@ TEST(SceneJson, RejectsUnknownShadingListingAllowedValues) {
                          "render.shading: expected one of flat|gouraud|phong, got \"smooth\""));
     EXPECT_TRUE(Contains(error_of(scene_with(R"(, "render": {"viewer": "far"})")),
                          "render.viewer: expected one of local|infinite"));
+}
+
+TEST(SceneJson, RejectsBadExposureAndToneMapNamingTheField) {
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "render": {"tone_map": "filmic"})")),
+                         "render.tone_map: expected one of none|khr-pbr-neutral|aces"));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "render": {"exposure": 33})")), "render.exposure"));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "render": {"exposure": "bright"})")), "render.exposure"));
 }
 
 TEST(SceneJson, RejectsNonBooleanFlags) {

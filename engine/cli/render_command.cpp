@@ -10,6 +10,7 @@
 #include "io/output_file.h"
 #include "io/provenance.h"
 #include "metrics/diff_policy.h"
+#include "model/tone_map.h"
 
 #include <glint/compare.h>
 #include "truth/ground_truth.h"
@@ -36,10 +37,11 @@ namespace {
 
 const std::vector<OptionSpec> kOwnSpecs = {
     {"--output", "-o", "OUT", "image to write, by extension: .png (RGBA, 8-bit, linear unless --srgb), .exr (RGBA "
-                              "half, or --exr-type float), .pfm (RGB float); '-' writes the PNG to stdout"},
+                              "half, or --exr-type float; HDR), .pfm (RGB float; HDR); '-' writes the PNG to stdout"},
     {"--out-dir", "", "DIR", "batch: render every SCENE given, in one process, to DIR/<scene name>.png"},
-    {"--float", "", "OUT", "also write a float image: .pfm or .exr (linear)"},
-    {"--png-depth", "", "8|16", "PNG bits per channel (16: from the float render, round(v*65535); default 8)"},
+    {"--float", "", "OUT", "also write a float image: .pfm or .exr (linear, HDR: not clamped)"},
+    {"--png-depth", "", "8|16", "PNG bits per channel (16: from the float render, clamped, round(v*65535); "
+                                "default 8)"},
     {"--exr-type", "", "half|float", "EXR channel type (default half: 11 significant bits, at most 65504)"},
     {"--background", "", "scene|transparent", "transparent: alpha 0 where nothing was drawn (PNG straight "
                                               "alpha, EXR premultiplied; PFM has no alpha); default scene"},
@@ -171,9 +173,12 @@ int run_render(const std::vector<std::string>& argv) {
                                "whole or not at all. PNG and EXR files record what made them (glint version and "
                                "commit, device, driver, these options, the scene's SHA-256) as text; glint diff "
                                "prints it on a mismatch.\n\n"
-                               "Float images (EXR, PFM, 16-bit PNG) hold what the shaders store, which is linear "
-                               "colour clamped to [0,1]: the fragment shaders clamp, so values above 1 are not "
-                               "kept yet.\n\n"
+                               "Output transform, per pixel: colour x 2^--exposure, then --tone-map, then the "
+                               "clamp to [0,1], then the sRGB encode with --srgb. EXR and PFM files (-o or "
+                               "--float) are HDR: the clamp is left out, so with --tone-map none a surface lit "
+                               "above 1 keeps its value (EXR half holds up to 65504). PNG, 16-bit included, is "
+                               "display-referred and clamped. --error measures against a ground truth put "
+                               "through the same exposure, tone map and clamp, i.e. what a viewer sees.\n\n"
                                "With --out-dir, renders every SCENE given (glint render a.json b.json ... --out-dir "
                                "DIR) in one process, sharing the device and pipelines. With --reference, the exit "
                                "code is the comparison's, as glint diff's.",
@@ -330,21 +335,29 @@ int run_render(const std::vector<std::string>& argv) {
     }
 
     // Which images the outputs need: the GPU's 8-bit target for an 8-bit PNG (and --reference,
-    // --benchmark), the float target for everything else. A transparent background makes the
-    // 8-bit PNG from the float image too, since PNG wants straight alpha (image_io.h).
-    bool need8 = reference.has_value() || benchmark_frames > 0, needf = args.has("--error");
+    // --benchmark), the clamped float target for a 16-bit PNG and --error, the unclamped (HDR)
+    // float target for EXR and PFM. A transparent background makes the 8-bit PNG from the clamped
+    // float image too, since PNG wants straight alpha (image_io.h).
+    bool need8 = reference.has_value() || benchmark_frames > 0, needf = args.has("--error"), needh = false;
     for (const Output& o : outputs) {
-        const bool png8 = o.format == ImageFormat::png && write.png_depth == 8;
+        const bool png = o.format == ImageFormat::png, png8 = png && write.png_depth == 8;
         need8 = need8 || (png8 && !transparent);
-        needf = needf || !png8 || transparent;
+        needf = needf || (png && (!png8 || transparent));
+        needh = needh || !png;
     }
     if (transparent && reference) needf = true;
 
     // Render everything first, then write: a failure leaves no output at all. The float image
     // first, so that --benchmark's 8-bit frames find the 8-bit target prepared.
     std::optional<Image8> image8;
-    std::optional<ImageF> imagef;
+    std::optional<ImageF> imagef, imageh;
     FrameStats stats;
+    if (needh) {
+        auto image = r.render_hdr(*scene);
+        if (!image) return finish(report(image.error()));
+        imageh = std::move(image.value());
+        stats = r.stats();
+    }
     if (needf) {
         auto image = r.render_float(*scene);
         if (!image) return finish(report(image.error()));
@@ -390,7 +403,7 @@ int run_render(const std::vector<std::string>& argv) {
             Result<std::vector<uint8_t>> bytes = encode_image(ImageFormat::png, *imagef, write);
             s = bytes ? write_stdout(*bytes) : Status(bytes.error());
         } else {
-            s = write_image(o.path, *imagef, write);
+            s = write_image(o.path, o.format == ImageFormat::png ? *imagef : *imageh, write);
         }
         if (!s) return finish(report_output(s.error()));
     }
@@ -483,6 +496,8 @@ int run_render(const std::vector<std::string>& argv) {
         j["shading"] = shading_name(scene->render.shading);
         j["msaa"] = scene->render.msaa;
         j["srgb"] = scene->render.srgb;
+        j["exposure"] = scene->render.exposure;
+        j["tone_map"] = tone_map_name(scene->render.tone_map);
         j["background"] = transparent ? "transparent" : "scene";
         j["triangles"] = stats.triangles;
         j["lights"] = stats.lights;

@@ -2,6 +2,7 @@
 
 #include "io/scene_file.h"
 #include "io/sha256.h"
+#include "model/tone_map.h"
 #include "scene/shading_names.h"
 
 #include <algorithm>
@@ -57,7 +58,15 @@ Status apply_flags(const Args& args, Scene& scene) {
         return s;
     if (args.has("--two-sided")) r.two_sided = true;
     if (args.has("--no-gouraud-specular")) r.gouraud_specular = false;
+    if (args.has("--srgb") && args.has("--no-srgb")) return input_error("--srgb and --no-srgb: give one of them");
     if (args.has("--srgb")) r.srgb = true;
+    if (args.has("--no-srgb")) r.srgb = false;
+    if (auto v = args.get("--exposure")) {
+        auto e = parse_double(*v, "--exposure", -kMaxExposure, kMaxExposure);
+        if (!e) return e.error();
+        r.exposure = *e;
+    }
+    if (Status s = set_enum<ToneMap>(args, "--tone-map", r.tone_map, tone_map_names); !s) return s;
     if (auto v = args.get("--size")) {
         auto x = v->find('x');
         if (x == std::string::npos) return input_error("--size: expected WxH such as 512x512, got '" + *v + "'");
@@ -103,6 +112,10 @@ const std::vector<OptionSpec>& scene_flag_specs() {
         {"--msaa", "", "N", "1 or 4 samples per pixel"},
         {"--area-samples", "", "N", "point samples per area light (overrides the scene)"},
         {"--srgb", "", "", "encode the PNG as sRGB (colours are linear otherwise, like OpenGL)"},
+        {"--no-srgb", "", "", "write linear colour even where the scene or a KHR-lit glTF model's default asks for sRGB"},
+        {"--exposure", "", "EV", "multiply the colour by 2^EV before the tone map (default 0; scene: render.exposure)"},
+        {"--tone-map", "", "OP", "none | khr-pbr-neutral | aces, after the exposure, before the clamp (default none; "
+                                 "a glTF with KHR lights: khr-pbr-neutral; scene: render.tone_map)"},
         {"--light-culling", "", "on|off", "Phong: skip, per 32x32 tile, lights that contribute exactly 0 there "
                                           "(same bytes; default on)"},
         {"--light-cutoff", "", "E", "Phong: also skip per tile the weakest lights whose bounded contributions add "

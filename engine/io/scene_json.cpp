@@ -8,6 +8,7 @@
 
 #include "io/json_reader.h"
 #include "io/scene_defaults.h"
+#include "model/tone_map.h"
 #include "scene/shading_names.h"
 #include "scene/tessellation_level.h"
 
@@ -168,6 +169,8 @@ void parse_render(const Json* j, RenderSettings& render, const SceneDefaults& de
     if (auto v = r.boolean("clamp_vertex_colors")) render.clamp_vertex_colors = *v;
     if (auto v = r.integer("area_samples", 0, max_samples_per_light)) render.area_samples = *v;
     if (auto v = r.boolean("srgb")) render.srgb = *v;
+    if (auto v = r.number("exposure", {-kMaxExposure, kMaxExposure})) render.exposure = *v;
+    if (auto v = r.enumeration<ToneMap>("tone_map", tone_map_names)) render.tone_map = *v;
     if (auto v = r.boolean("light_culling")) render.light_culling = *v;
     if (auto v = r.number("light_cutoff", {0, 255})) render.light_cutoff = *v;
     r.finish();

@@ -249,7 +249,7 @@ struct Renderer::Impl {
         WorldMesh world = build_world(scene);
         auto data = build_frame_data(scene, world);
         if (!data) return data.error();
-        if (Status s = check_frame_budget(scene, estimate_frame(scene, *data, t == Target::rgba32f),
+        if (Status s = check_frame_budget(scene, estimate_frame(scene, *data, t != Target::rgba8),
                                           device_memory_limits(ctx->physical, ctx->memory)); !s)
             return s;
         FrameData& fd = *data;
@@ -397,7 +397,7 @@ struct Renderer::Impl {
             SceneForms forms = split && k != full_set
                                    ? light_forms(packed_sets[k], count_kinds(punctual_sets[k]), fd.forms.tinted)
                                    : fd.forms;
-            key = make_variant_key(r, sh, forms, t == Target::rgba32f, lights_in_uniform);
+            key = make_variant_key(r, sh, forms, t != Target::rgba8, lights_in_uniform, t == Target::rgba32f_hdr);
             bool c = false;
             it->second = pipeline_for(key, &c);
             created = created || c;
@@ -419,7 +419,8 @@ struct Renderer::Impl {
             d.index_count = range.count;
             draws.push_back(d);
         }
-        if (draws.empty()) key = make_variant_key(r, r.shading, fd.forms, t == Target::rgba32f, lights_in_uniform);
+        if (draws.empty()) key = make_variant_key(r, r.shading, fd.forms, t != Target::rgba8, lights_in_uniform,
+                                                     t == Target::rgba32f_hdr);
         ensure_targets({uint32_t(r.width), uint32_t(r.height)}, color_format(key), key.msaa4);
 
         frame = fd.frame;
@@ -507,7 +508,8 @@ struct Renderer::Impl {
 
     Status draw(void* out, Target want) {
         if (!prepared) return runtime_error("draw() called before prepare()");
-        if (want != target) return runtime_error("draw(): the image type does not match the prepared target");
+        if ((want == Target::rgba8) != (target == Target::rgba8))
+            return runtime_error("draw(): the image type does not match the prepared target");
         auto t0 = Clock::now();
         vk::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) { record(cmd); });
         vk::read_rows(*ctx, targets.readback, targets.layout, out);
@@ -562,7 +564,8 @@ Result<Image8> Renderer::draw8() {
 
 Result<ImageF> Renderer::draw_float() {
     ImageF img(int(impl_->targets.extent.width), int(impl_->targets.extent.height));
-    Status s = impl_->draw(img.rgba.data(), Target::rgba32f);
+    // Either float target (the same layout); an 8-bit one is refused by draw().
+    Status s = impl_->draw(img.rgba.data(), impl_->target == Target::rgba8 ? Target::rgba32f : impl_->target);
     if (!s) return s.error();
     return img;
 }
@@ -575,6 +578,12 @@ Result<Image8> Renderer::render(const Scene& scene) {
 
 Result<ImageF> Renderer::render_float(const Scene& scene) {
     Status s = prepare(scene, Target::rgba32f);
+    if (!s) return s.error();
+    return draw_float();
+}
+
+Result<ImageF> Renderer::render_hdr(const Scene& scene) {
+    Status s = prepare(scene, Target::rgba32f_hdr);
     if (!s) return s.error();
     return draw_float();
 }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 
@@ -28,9 +29,16 @@ struct SpecValues {
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
     uint32_t tinted = 1;
+    uint32_t tone_map = 0;        // GLINT_TONE_MAP_*
+    float exposure_scale = 1.0f;  // 2^EV
+    uint32_t hdr = 0;
 };
 
-inline constexpr std::array<VkSpecializationMapEntry, 13> kSpecEntries{{
+static_assert(uint32_t(ToneMap::none) == gpu::GLINT_TONE_MAP_NONE);
+static_assert(uint32_t(ToneMap::khr_pbr_neutral) == gpu::GLINT_TONE_MAP_KHR_PBR_NEUTRAL);
+static_assert(uint32_t(ToneMap::aces) == gpu::GLINT_TONE_MAP_ACES);
+
+inline constexpr std::array<VkSpecializationMapEntry, 16> kSpecEntries{{
     {gpu::GLINT_SC_DIRECTIONAL_COUNT, offsetof(SpecValues, directional_count), 4},
     {gpu::GLINT_SC_POINT_COUNT, offsetof(SpecValues, point_count), 4},
     {gpu::GLINT_SC_SPOT_COUNT, offsetof(SpecValues, spot_count), 4},
@@ -44,6 +52,9 @@ inline constexpr std::array<VkSpecializationMapEntry, 13> kSpecEntries{{
     {gpu::GLINT_SC_RANGE_MASK, offsetof(SpecValues, range_mask), 4},
     {gpu::GLINT_SC_SMOOTH_MASK, offsetof(SpecValues, smooth_mask), 4},
     {gpu::GLINT_SC_TINTED, offsetof(SpecValues, tinted), 4},
+    {gpu::GLINT_SC_TONE_MAP, offsetof(SpecValues, tone_map), 4},
+    {gpu::GLINT_SC_EXPOSURE_SCALE, offsetof(SpecValues, exposure_scale), 4},
+    {gpu::GLINT_SC_HDR, offsetof(SpecValues, hdr), 4},
 }};
 static_assert(kSpecEntries.size() * 4 == sizeof(SpecValues), "every SpecValues field has an entry");
 
@@ -62,6 +73,9 @@ inline SpecValues spec_values(const VariantKey& k) {
     v.range_mask = k.range_mask;
     v.smooth_mask = k.smooth_mask;
     v.tinted = k.tinted;
+    v.tone_map = uint32_t(k.tone_map);
+    v.exposure_scale = std::bit_cast<float>(k.exposure_bits);
+    v.hdr = k.hdr;
     return v;
 }
 

@@ -12,21 +12,27 @@
 //   bit   9    msaa 4x
 //   bit  10    tinted          the scene has vertex colours other than white
 //   bit  11    lights uniform  lights read from the uniform buffer (they fit in it)
+//   bit  12    hdr             no clamp to [0,1] (float target only)
+//   bits 13-14 tone map        GLINT_TONE_MAP_*: 0 none, 1 khr-pbr-neutral, 2 aces (3 is invalid)
 //   bits 16-27 directional light count   (at most 4095)
 //   bits 28-43 point light count, area samples included (at most 65535)
 //   bits 44-55 spot light count          (at most 4095)
 // forms() (word 1): the light forms of the first GLINT_SC_MASKED_LIGHTS lights,
 //   bits  0-31 range mask      light i has a glTF range window
 //   bits 32-63 smooth mask     light i is a smooth (KHR) spot
+// exposure_bits (word 2): the float bits of 2^EV (0x3f800000 for 0 EV)
 //
 // Filters drop bits a variant ignores, so equal pipelines get equal keys: `specular` and
-// `clamp vertex` exist only for Gouraud; srgb only with the 8-bit target.
+// `clamp vertex` exist only for Gouraud; srgb only with the 8-bit target; hdr only with the float
+// target.
 #pragma once
 
 #include "model/punctual.h"
+#include "model/tone_map.h"
 
 #include <glint/scene.h>
 
+#include <bit>
 #include <cstdint>
 #include <functional>
 
@@ -44,6 +50,9 @@ struct VariantKey {
     bool msaa4 = false;
     bool tinted = true;
     bool lights_in_uniform = false;
+    bool hdr = false;
+    ToneMap tone_map = ToneMap::none;
+    uint32_t exposure_bits = 0x3f800000u; // 1.0f
     PunctualCounts counts;
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
@@ -52,16 +61,20 @@ struct VariantKey {
         return uint64_t(shading) | uint64_t(blinn) << 2 | uint64_t(infinite_viewer) << 3 |
                uint64_t(two_sided) << 4 | uint64_t(specular) << 5 | uint64_t(clamp_vertex) << 6 |
                uint64_t(float_target) << 7 | uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 | uint64_t(tinted) << 10 |
-               uint64_t(lights_in_uniform) << 11 | uint64_t(counts.directional & 0xfff) << 16 |
+               uint64_t(lights_in_uniform) << 11 | uint64_t(hdr) << 12 | uint64_t(tone_map) << 13 |
+               uint64_t(counts.directional & 0xfff) << 16 |
                uint64_t(counts.point & 0xffff) << 28 | uint64_t(counts.spot & 0xfff) << 44;
     }
     uint64_t forms() const { return uint64_t(range_mask) | uint64_t(smooth_mask) << 32; }
-    bool operator==(const VariantKey& o) const { return bits() == o.bits() && forms() == o.forms(); }
+    bool operator==(const VariantKey& o) const {
+        return bits() == o.bits() && forms() == o.forms() && exposure_bits == o.exposure_bits;
+    }
 };
 
 struct VariantKeyHash {
     size_t operator()(const VariantKey& k) const {
-        return std::hash<uint64_t>()(k.bits() * 0x9e3779b97f4a7c15ull ^ k.forms());
+        return std::hash<uint64_t>()((k.bits() * 0x9e3779b97f4a7c15ull ^ k.forms()) * 0x9e3779b97f4a7c15ull ^
+                                     k.exposure_bits);
     }
 };
 
@@ -78,9 +91,10 @@ struct SceneForms {
 };
 
 // lights_in_uniform: the renderer decides, from the light count and the device's uniform limit.
-// `shading`: the mode of the objects drawn (the scene's, or an object's own).
+// `shading`: the mode of the objects drawn (the scene's, or an object's own). hdr: a float target
+// that keeps values outside [0,1] (ignored for the 8-bit target).
 inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, const SceneForms& forms,
-                                   bool float_target, bool lights_in_uniform) {
+                                   bool float_target, bool lights_in_uniform, bool hdr = false) {
     VariantKey k;
     k.shading = shading;
     k.blinn = r.specular == SpecularModel::blinn;
@@ -93,6 +107,9 @@ inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, con
     k.msaa4 = r.msaa == 4;
     k.tinted = forms.tinted;
     k.lights_in_uniform = lights_in_uniform;
+    k.hdr = float_target && hdr;
+    k.tone_map = r.tone_map;
+    k.exposure_bits = std::bit_cast<uint32_t>(exposure_scale(r.exposure));
     k.counts = forms.counts;
     k.range_mask = forms.range_mask;
     k.smooth_mask = forms.smooth_mask;

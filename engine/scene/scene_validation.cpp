@@ -1,6 +1,7 @@
 #include <glint/scene_validation.h>
 
 #include "io/scene_defaults.h"
+#include "model/tone_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,6 +58,10 @@ Status check_render(const RenderSettings& r) {
                                               std::to_string(r.area_samples));
     if (!(r.light_cutoff >= 0) || !std::isfinite(r.light_cutoff))
         return bad("render.light_cutoff", "must be finite and >= 0, got " + num(r.light_cutoff));
+    if (!(std::abs(r.exposure) <= kMaxExposure))
+        return bad("render.exposure", "must be in [-32, 32] (EV), got " + num(r.exposure));
+    if (uint32_t(r.tone_map) > uint32_t(ToneMap::aces))
+        return bad("render.tone_map", "must be none, khr-pbr-neutral or aces, got " + std::to_string(int(r.tone_map)));
     return Ok{};
 }
 

@@ -1,6 +1,7 @@
 #include "truth/ground_truth.h"
 
 #include "model/lighting.h"
+#include "model/tone_map.h"
 #include "scene/camera.h"
 #include "truth/exact_surfaces.h"
 #include "truth/parallel.h"
@@ -160,11 +161,17 @@ dvec3 TruthSampler::colour(const Ray& ray, uint32_t* object) const {
 
 dvec3 TruthSampler::pixel(int x, int y, int coverage_samples, uint32_t* object) const {
     const RenderSettings& r = s_->scene->render;
-    if (coverage_samples <= 1)
-        return glm::clamp(colour(pixel_ray(s_->scene->camera, r.width, r.height, x + 0.5, y + 0.5), object), dvec3(0.0),
-                          dvec3(1.0));
-    // Stratified sub-pixel rays; each clamped as a display shows it, then averaged: the pixel's
-    // colour weighted by what covers how much of it.
+    // What the GPU stores for a surface: exposure, tone map, clamp (model/tone_map.h); the
+    // background is the clear colour, clamped only.
+    auto display = [&](dvec3 c, uint32_t o) {
+        return o == UINT32_MAX ? glm::clamp(c, dvec3(0.0), dvec3(1.0)) : display_color(c, r);
+    };
+    if (coverage_samples <= 1) {
+        dvec3 c = colour(pixel_ray(s_->scene->camera, r.width, r.height, x + 0.5, y + 0.5), object);
+        return display(c, *object);
+    }
+    // Stratified sub-pixel rays; each through the display transform as a display shows it, then
+    // averaged: the pixel's colour weighted by what covers how much of it.
     const int k = coverage_samples;
     dvec3 sum(0.0);
     uint32_t centre = UINT32_MAX;
@@ -172,7 +179,7 @@ dvec3 TruthSampler::pixel(int x, int y, int coverage_samples, uint32_t* object) 
         for (int i = 0; i < k; ++i) {
             uint32_t o = UINT32_MAX;
             dvec3 c = colour(pixel_ray(s_->scene->camera, r.width, r.height, x + (i + 0.5) / k, y + (j + 0.5) / k), &o);
-            sum += glm::clamp(c, dvec3(0.0), dvec3(1.0));
+            sum += display(c, o);
             if (2 * i + 1 == k && 2 * j + 1 == k) centre = o;
             if (centre == UINT32_MAX && o != UINT32_MAX) centre = o;
         }

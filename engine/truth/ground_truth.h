@@ -42,7 +42,7 @@ struct TruthStats {
 };
 
 struct GroundTruth {
-    ImageF image;                 // clamped to [0,1], alpha 1
+    ImageF image;                 // surfaces through display_color (exposure, tone map, clamp), alpha 1
     std::vector<uint32_t> object; // per pixel: object index, UINT32_MAX for background
     TruthStats stats;
     int coverage_samples = 1;     // per axis at silhouettes (TruthOptions::coverage_samples)

@@ -1,6 +1,7 @@
 #include "truth/pipeline_reference.h"
 
 #include "model/lighting.h"
+#include "model/tone_map.h"
 #include "scene/camera.h"
 #include "truth/parallel.h"
 #include "truth/raycast.h"
@@ -110,7 +111,8 @@ PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh&
                 }
                 out.triangle[size_t(y) * r.width + x] = t;
             }
-            c = clamp01(c);
+            // The fragment shaders' output transform on surfaces; the clear colour as it is.
+            c = h.hit() ? display_color(c, r) : clamp01(c);
             float* px = out.image.at(x, y);
             px[0] = float(c.x);
             px[1] = float(c.y);

@@ -17,7 +17,7 @@
 namespace glint {
 
 struct PipelineReference {
-    ImageF image;                    // clamped to [0,1], like the GPU's output
+    ImageF image;                    // surfaces through display_color, like the GPU's clamped output
     std::vector<uint32_t> triangle;  // per pixel: hit triangle, UINT32_MAX for background
 };
 

@@ -7,7 +7,7 @@
 // the target's folder and is renamed over it, so a failed write leaves no partial file; a target
 // that exists and is not a regular file is refused. Write failures are ErrorDomain::io.
 //
-//   auto image = renderer->render_float(scene);                       // Result<ImageF>
+//   auto image = renderer->render_hdr(scene);                         // Result<ImageF>, unclamped
 //   glint::ImageWriteOptions o;
 //   o.exr_type = glint::ExrType::float32;
 //   glint::Status s = glint::write_image("out.exr", *image, o);     // s.error().message on failure

@@ -51,12 +51,18 @@ public:
 
     // Renders to 8-bit RGBA (UNORM, or sRGB-encoded when scene.render.srgb).
     Result<Image8> render(const Scene& scene);
-    // Renders to float RGBA (linear, clamped to [0,1] like the 8-bit path).
+    // Renders to float RGBA (linear, clamped to [0,1] like the 8-bit path). Both float renders
+    // apply the scene's exposure and tone map first (RenderSettings::exposure, tone_map).
     Result<ImageF> render_float(const Scene& scene);
+    // Renders to float RGBA without the clamp (HDR, for EXR and PFM): with 0 EV and no tone map a
+    // light that gives 5 gives 5; where render_float has a value in (0,1) this has the same one.
+    Result<ImageF> render_hdr(const Scene& scene);
 
-    enum class Target { rgba8, rgba32f };
+    // rgba32f_hdr: the float target without the clamp (render_hdr).
+    enum class Target { rgba8, rgba32f, rgba32f_hdr };
     Status prepare(const Scene& scene, Target target);
-    // Draws the prepared scene; the image type must match the prepared target.
+    // Draws the prepared scene; the image type must match the prepared target (draw_float for
+    // either float target).
     Result<Image8> draw8();
     Result<ImageF> draw_float();
 

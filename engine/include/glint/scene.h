@@ -26,6 +26,8 @@ enum class SpecularModel : uint8_t { phong, blinn };   // (R.V)^n or (N.H)^n
 enum class Viewer : uint8_t { local, infinite };        // true V per point, or V = +Z in eye space
 enum class FlatConvention : uint8_t { centroid, provoking };
 enum class Compat : uint8_t { none, gl };
+// The operator between the shaded colour and the display (shaders/tone_map.glsl has the formulas).
+enum class ToneMap : uint8_t { none, khr_pbr_neutral, aces }; // = GLINT_TONE_MAP_*
 
 struct Camera {
     dvec3 eye{0, 0, 5};
@@ -50,6 +52,12 @@ struct RenderSettings {
     bool clamp_vertex_colors = false; // GL: per-vertex colours clamped to [0,1] before interpolation
     int msaa = 1;                     // 1 or 4
     bool srgb = false;                // encode sRGB on output (colours are linear otherwise)
+    // The output transform, per pixel: colour * 2^exposure, then tone_map, then the clamp to [0,1]
+    // (not for HDR float images: Renderer::render_hdr), then the sRGB encode when srgb. 0 EV and
+    // none leave every image as it was. A model file with KHR_lights_punctual lights gets
+    // khr_pbr_neutral (io/model_scene.h); a scene file gets these defaults.
+    double exposure = 0.0;            // EV, in [-32, 32]
+    ToneMap tone_map = ToneMap::none;
     int area_samples = 0;             // > 0 overrides every area light's sample count
     // Phong only. Per screen tile, skip the lights whose contribution there is exactly zero (spot
     // cones, glTF ranges): the image stays byte-identical, frames get cheaper where lights are

@@ -23,6 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double pi = 3.14159265358979323846;
+// KHR_lights_punctual's red lights in LightsPoint and LightsSpot: color 0.8, intensity 450 cd,
+// divided by pi so that Kd * Id * N.L is a PBR viewer's albedo/pi * E (scene-format.md).
+constexpr double red_id = 0.8 * 450 / pi;
 
 fs::path sample(const std::string& name) {
     return fs::path(test::source_path("tests/data/gltf")) / name / (name + ".gltf");
@@ -163,20 +166,20 @@ TEST(ModelLoading, PointLightsAreInverseSquareWithTheRangeWindow) {
     const Light& red = m.lights[0];
     EXPECT_EQ(red.type, LightType::point);
     expect_vec3(red.position, dvec3(2, 1, 0));
-    expect_vec3(red.diffuse, dvec3(0.8 * 450, 0, 0));
+    expect_vec3(red.diffuse, dvec3(red_id, 0, 0), 1e-12);
     expect_vec3(red.specular, red.diffuse);
     expect_vec3(red.ambient, dvec3(0));
     expect_vec3(red.attenuation, dvec3(0, 0, 1));
     EXPECT_EQ(red.range, 10);
     EXPECT_EQ(m.lights[1].type, LightType::point);
-    expect_vec3(m.lights[1].diffuse, dvec3(0, 0.8 * 450, 0));
+    expect_vec3(m.lights[1].diffuse, dvec3(0, red_id, 0), 1e-12);
 
-    // Straight below at D = 1: 360 times the window (1 - (1/10)^4)^2.
-    expect_vec3(on_plane(red, dvec3(2, 0, 0)), dvec3(360 * std::pow(1 - 1e-4, 2), 0, 0), 1e-9);
+    // Straight below at D = 1: Id times the window (1 - (1/10)^4)^2.
+    expect_vec3(on_plane(red, dvec3(2, 0, 0)), dvec3(red_id * std::pow(1 - 1e-4, 2), 0, 0), 1e-9);
     // At D = 5 along the plane: cos = 1/5, window (1 - (5/10)^4)^2.
     double x = std::sqrt(24.0);
     double window = std::pow(1 - std::pow(0.5, 4), 2);
-    expect_vec3(on_plane(red, dvec3(2 + x, 0, 0)), dvec3(360 * (1 / 5.0) / 25 * window, 0, 0), 1e-9);
+    expect_vec3(on_plane(red, dvec3(2 + x, 0, 0)), dvec3(red_id * (1 / 5.0) / 25 * window, 0, 0), 1e-9);
     // At the range and beyond: nothing.
     double at_range = std::sqrt(99.0);
     expect_vec3(on_plane(red, dvec3(2 + at_range, 0, 0)), dvec3(0), 1e-12);
@@ -203,7 +206,7 @@ TEST(ModelLoading, SpotConeEdgesAreWhereTheSpecPutsThem) {
     auto at_angle = [&](double g) {
         dvec3 p(2 + 5 * std::tan(g), 0, 0);
         double d = 5 / std::cos(g);
-        return on_plane(red, p).x / (360 * std::cos(g) / (d * d)); // the cone factor alone
+        return on_plane(red, p).x / (red_id * std::cos(g) / (d * d)); // the cone factor alone
     };
     EXPECT_NEAR(at_angle(0), 1, 1e-9);
     EXPECT_NEAR(at_angle(inner - 1e-3), 1, 1e-9);
@@ -544,6 +547,32 @@ TEST(ModelLoading, SceneFileTakesTheModelsLightsPlacedByItsTransform) {
     ASSERT_EQ(s->lights.size(), 3u);
     expect_vec3(s->lights[0].position, dvec3(2, 6, 0));
     expect_vec3(s->lights[0].direction, dvec3(0, -1, 0));
+}
+
+TEST(ModelLoading, ModelWithKhrLightsGetsTheViewersToneMapAndTheRigNone) {
+    for (const char* name : {"LightsPoint", "LightsSpot"}) {
+        Result<Scene> s = scene_from_model(load_ok(sample(name)), sample(name));
+        ASSERT_TRUE(s.ok()) << name;
+        EXPECT_EQ(s->render.tone_map, ToneMap::khr_pbr_neutral) << name;
+        EXPECT_EQ(s->render.exposure, 0.0) << name;
+        EXPECT_TRUE(s->render.srgb) << name; // display-encoded, as the viewer shows it
+    }
+    Result<Scene> rig = scene_from_model(load_ok(sample("Box")), sample("Box"));
+    ASSERT_TRUE(rig.ok());
+    EXPECT_EQ(rig->render.tone_map, ToneMap::none);
+    EXPECT_EQ(rig->render.exposure, 0.0);
+    EXPECT_FALSE(rig->render.srgb);
+}
+
+TEST(ModelLoading, SceneFileWithAModelsKhrLightsKeepsItsOwnOutputTransform) {
+    fs::path dir = scratch("scene-tone");
+    fs::copy_file(sample("LightsPoint"), dir / "LightsPoint.gltf");
+    fs::copy_file(fs::path(sample("LightsPoint")).replace_extension(".bin"), dir / "LightsPoint.bin");
+    test::write_file(dir / "s.json", R"({"objects": [{"mesh": "LightsPoint.gltf"}]})");
+    Result<Scene> s = load_scene(dir / "s.json");
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    EXPECT_EQ(s->lights.size(), 3u);
+    EXPECT_EQ(s->render.tone_map, ToneMap::none); // a glint scene says what it wants
 }
 
 TEST(ModelLoading, DefaultSceneFramesTheModelAndAddsALightRig) {

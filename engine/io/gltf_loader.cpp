@@ -41,11 +41,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// How KHR_lights_punctual's intensity (candela for point and spot, lux for directional) becomes
-// the model's light colour: Id = Is = color * intensity * this. Documented in scene-format.md.
-constexpr double light_intensity_scale = 1.0;
-
 constexpr double pi = 3.14159265358979323846;
+
+// How KHR_lights_punctual's intensity (candela for point and spot, lux for directional) becomes
+// the model's light colour: Id = Is = color * intensity * this. A PBR viewer (the Khronos glTF
+// Sample Viewer's punctual.glsl and brdf.glsl) lights a Lambert surface with
+// albedo/pi * color * intensity * falloff * N.L, while the model here is Kd * Id * falloff * N.L
+// with Kd = albedo, so Id = color * intensity / pi makes the diffuse term the viewer's.
+// Documented in scene-format.md.
+constexpr double light_intensity_scale = 1.0 / pi;
 constexpr double max_light_value = 1e6;     // = the scene file's limit on light colours
 constexpr size_t max_nodes = 1 << 20;       // nodes instanced while walking the scene
 

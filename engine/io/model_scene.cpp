@@ -79,6 +79,11 @@ Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& 
     } else {
         scene.lights = model.lights;
         scene.global_ambient = defaults.global_ambient;
+        // KHR_lights_punctual lights are physical (candela, lux): a PBR viewer's output transform,
+        // display-encoded as the viewer shows it.
+        scene.render.tone_map = kModelLightsToneMap;
+        scene.render.exposure = kModelLightsExposure;
+        scene.render.srgb = true;
     }
     return scene;
 }

@@ -10,6 +10,9 @@
 
 namespace glint {
 
+inline constexpr ToneMap kModelLightsToneMap = ToneMap::khr_pbr_neutral;
+inline constexpr double kModelLightsExposure = 0.0; // EV; the Sample Viewer's exposure 1
+
 // The model's objects, materials and lights, with glint's defaults for what a model file does not
 // say (documented in docs/scene-format.md, "Rendering a model file directly"):
 // - camera: the model's, else one framing the bounds: looking at the bounding sphere's centre
@@ -19,6 +22,10 @@ namespace glint {
 //   camera's frame (key from the upper left in front, fill from the right, back light from
 //   behind above) and global ambient 0.1; with the model's own lights the ambient is 0.05 (the
 //   scene file's default);
+// - output: with the model's own lights (KHR_lights_punctual, in candela and lux) the tone map
+//   kModelLightsToneMap at kModelLightsExposure and sRGB encoding, as the Khronos glTF Sample
+//   Viewer shows such a file by default; with the rig, none at 0 EV, linear (a scene file's
+//   defaults);
 // - image 512x512, black background, Phong shading, the scene file's other render defaults.
 // An input error if the model has nothing to draw. `source` becomes Scene::source.
 Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& source);

@@ -109,7 +109,9 @@ TEST_P(TiledRender, MatchesOnePassToOneStepInAFewValues) {
     std::printf("[ tiles ] %s: %s\n", test_name().c_str(), difference_summary(*a, *b).c_str());
     EXPECT_LE(worst, 1) << "first difference: " << first_difference(*a, *b);
     EXPECT_LE(differing, a->rgba.size() / 10000) << difference_summary(*a, *b);
-    if (c.shading == Shading::flat) EXPECT_EQ(differing, 0u) << first_difference(*a, *b);
+    if (c.shading == Shading::flat) {
+        EXPECT_EQ(differing, 0u) << first_difference(*a, *b);
+    }
     // The tiled frame again: the same bytes.
     auto again = tiled->render(s);
     ASSERT_TRUE(again.ok());

@@ -25,7 +25,7 @@ set(GLINT_BROWSER_LAVAPIPE_TESTS "CheckReportBrowser.*")
 set(GLINT_LAVAPIPE_SUITES AutoQualityPerObject BenchmarkCli CheckCli CiRecipes Cli ConcaveFace
     DeterminismEnv ErrorModel FailureModes GoldenHelper GoldenSuite LectureScenes/AutoQuality LightTiles
     LightingGpu MixedShading ModelCli MotionCli MotionLecture OutputSafety ProvenanceCli Render
-    RenderOutputs ResourceBudget Table/HostileCorpus VulkanContext)
+    Orthographic RenderOutputs ResourceBudget Table/HostileCorpus VulkanContext)
 list(TRANSFORM GLINT_LAVAPIPE_SUITES APPEND ".*")
 list(JOIN GLINT_LAVAPIPE_SUITES ":" GLINT_LAVAPIPE_TESTS)
 gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${GLINT_BROWSER_TESTS}"

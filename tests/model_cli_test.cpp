@@ -2,6 +2,7 @@
 // a message that names the file and what is wrong, and no output file. The bad files are one edit
 // of a good generated file each, written into the build tree.
 #include "model_test_files.h"
+#include <glint/image_io.h>
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -151,6 +152,73 @@ TEST_F(ModelCli, RejectsUnsupportedModelExtensionAsAScene) {
     CliRun r = run_cli("render " + (dir / "nope.gltf").string() + " -o " + out.string());
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find("nope.gltf: cannot open the model file: no such file"), std::string::npos) << r.out;
+}
+
+// Pixels of the image's outermost rows and columns that are not the black background.
+size_t drawn_on_border(const ImageF& img) {
+    size_t n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            if (x != 0 && y != 0 && x != img.width - 1 && y != img.height - 1) continue;
+            const float* p = img.at(x, y);
+            n += (p[0] + p[1] + p[2]) > 0 ? 1 : 0;
+        }
+    return n;
+}
+
+// 2CylinderEngine's own camera crops it (issue 12); --camera auto frames all of it.
+TEST_F(ModelCli, CameraAutoShowsAModelItsOwnCameraCrops) {
+    const fs::path engine = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+    if (!fs::exists(engine)) GTEST_SKIP() << engine << " is not installed (assimp-testmodels)";
+    fs::path own = dir / "own.png", framed = dir / "auto.png";
+    CliRun a = run_cli("render " + engine.string() + " -o " + own.string() + " --size 128x128");
+    ASSERT_EQ(a.code, 0) << a.out;
+    CliRun b = run_cli("render " + engine.string() + " -o " + framed.string() + " --size 128x128 --camera auto");
+    ASSERT_EQ(b.code, 0) << b.out;
+    Result<ImageF> own_img = read_image(own), auto_img = read_image(framed);
+    ASSERT_TRUE(own_img.ok() && auto_img.ok());
+    EXPECT_GT(drawn_on_border(*own_img), 20u) << "the file's camera should crop the engine";
+    EXPECT_EQ(drawn_on_border(*auto_img), 0u) << "--camera auto should leave a margin all round";
+    size_t covered = 0;
+    for (int y = 0; y < auto_img->height; ++y)
+        for (int x = 0; x < auto_img->width; ++x) covered += auto_img->at(x, y)[0] + auto_img->at(x, y)[1] > 0 ? 1 : 0;
+    EXPECT_GT(covered, size_t(128 * 128 / 10)) << "and still fill a good part of the image";
+}
+
+TEST_F(ModelCli, OrthographicCameraOfTheFileRendersOnRequest) {
+    const fs::path cameras = "/usr/share/assimp/models/glTF2/cameras/Cameras.gltf";
+    if (!fs::exists(cameras)) GTEST_SKIP() << cameras << " is not installed (assimp-testmodels)";
+    fs::path out = dir / "ortho.png";
+    CliRun r = run_cli("render " + cameras.string() + " -o " + out.string() + " --size 64x64 --camera 1");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(r.out.find("validation message"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(out));
+}
+
+TEST_F(ModelCli, BadCameraFlagsExitTwoNamingTheFlag) {
+    fs::path model = dir / "t.gltf";
+    test::write_file(model, triangle().gltf());
+    struct Case {
+        const char* flags;
+        const char* message;
+    } cases[] = {
+        {"--eye 1,2", "--eye: expected X,Y,Z (three numbers), got '1,2'"},
+        {"--target 1,2,3,4", "--target: expected X,Y,Z"},
+        {"--up 0,0,0", "--up: must not be the zero vector"},
+        {"--up 1,nan,0", "--up: expected a number"},
+        {"--fov 180", "--fov: expected degrees in (0, 180)"},
+        {"--camera ''", "--camera: expected auto, a camera index or a camera name"},
+        {"--camera 3", "cameras: camera 3 was asked for; the file has 0"},
+        {"--camera front", "cameras: no camera is named \"front\""},
+        {"--eye 0,0,0 --target 0,0,0", "--target: the camera's eye and target must differ"},
+    };
+    for (const Case& c : cases) {
+        fs::path out = dir / "out.png";
+        CliRun r = run_cli("render " + model.string() + " -o " + out.string() + " --size 16x16 " + c.flags);
+        EXPECT_EQ(r.code, 2) << c.flags << ": " << r.out;
+        EXPECT_NE(r.out.find(c.message), std::string::npos) << c.flags << ": " << r.out;
+        EXPECT_FALSE(fs::exists(out)) << c.flags;
+    }
 }
 
 } // namespace

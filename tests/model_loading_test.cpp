@@ -3,7 +3,9 @@
 // side of bad input (exit code 65, message, no output) is tests/model_cli_test.cpp.
 #include "io/model.h"
 #include "io/model_scene.h"
+#include "io/scene_file.h"
 #include "io/scene_json.h"
+#include "scene/camera.h"
 #include "model/lighting.h"
 #include "model/punctual.h"
 #include "scene/normals.h"
@@ -265,14 +267,14 @@ TEST(ModelLoading, BinaryGltfLoadsFromItsBinChunk) {
     EXPECT_EQ(mesh_of(m.objects[0]).face_count(), 1u);
 }
 
-TEST(ModelLoading, UsesTheFirstPerspectiveCameraOrTheOneAskedFor) {
+TEST(ModelLoading, UsesTheFirstPlacedCameraOrTheOneAskedFor) {
     test::GltfBuilder b;
     b.triangle();
-    b.doc["cameras"] = {{{"type", "orthographic"}, {"name", "ortho"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
-                        {{"type", "perspective"}, {"name", "front"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"zfar", 50}}}},
+    b.doc["cameras"] = {{{"type", "perspective"}, {"name", "front"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"zfar", 50}}}},
+                        {{"type", "orthographic"}, {"name", "ortho"}, {"orthographic", {{"xmag", 3}, {"ymag", 2}, {"znear", 0}, {"zfar", 10}}}},
                         {{"type", "perspective"}, {"name", "side"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.2}}}}};
-    b.doc["nodes"].push_back({{"camera", 0}});
-    b.doc["nodes"].push_back({{"camera", 1}, {"translation", {0, 0, 5}}});
+    b.doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
+    b.doc["nodes"].push_back({{"camera", 1}, {"translation", {0, 4, 0}}, {"rotation", {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)}}});
     b.doc["nodes"].push_back({{"camera", 2}, {"translation", {5, 0, 0}}, {"rotation", {0, std::sqrt(0.5), 0, std::sqrt(0.5)}}});
     b.doc["scenes"][0]["nodes"] = {0, 1, 2, 3};
     fs::path p = scratch("cameras") / "c.gltf";
@@ -281,9 +283,10 @@ TEST(ModelLoading, UsesTheFirstPerspectiveCameraOrTheOneAskedFor) {
     Model m = load_ok(p);
     ASSERT_TRUE(m.camera);
     expect_vec3(m.camera->eye, dvec3(0, 0, 5));
+    EXPECT_EQ(m.camera->projection, Projection::perspective);
     EXPECT_NEAR(m.camera->fov_y_deg, 0.5 * 180 / pi, 1e-9);
     EXPECT_EQ(m.camera->far_plane, 50);
-    EXPECT_TRUE(Contains(m.warnings.empty() ? "" : m.warnings[0], "orthographic"));
+    EXPECT_TRUE(m.warnings.empty()) << m.warnings[0];
 
     ModelOptions side;
     side.camera_name = "side";
@@ -293,16 +296,47 @@ TEST(ModelLoading, UsesTheFirstPerspectiveCameraOrTheOneAskedFor) {
     expect_vec3(glm::normalize(s.camera->target - s.camera->eye), dvec3(-1, 0, 0)); // -Z turned about +Y
     EXPECT_GT(s.camera->far_plane, s.camera->near_plane); // infinite zfar: a finite far around the model
 
+    // Orthographic: placed like any camera (here looking straight down), ymag kept, xmag left to
+    // the image's aspect, znear 0 allowed.
+    ModelOptions ortho;
+    ortho.camera_index = 1;
+    Model o = load_ok(p, ortho);
+    ASSERT_TRUE(o.camera);
+    EXPECT_EQ(o.camera->projection, Projection::orthographic);
+    expect_vec3(o.camera->eye, dvec3(0, 4, 0));
+    expect_vec3(glm::normalize(o.camera->target - o.camera->eye), dvec3(0, -1, 0));
+    EXPECT_EQ(o.camera->ymag, 2);
+    EXPECT_EQ(o.camera->xmag, 0);
+    EXPECT_EQ(o.camera->near_plane, 0);
+    EXPECT_EQ(o.camera->far_plane, 10);
+
     ModelOptions missing;
     missing.camera_name = "top";
     Result<Model> r = load_model(p, missing);
     ASSERT_FALSE(r.ok());
     EXPECT_TRUE(Contains(r.error().message, "no camera is named \"top\""));
-    ModelOptions ortho;
-    ortho.camera_index = 0;
-    r = load_model(p, ortho);
-    ASSERT_FALSE(r.ok());
-    EXPECT_TRUE(Contains(r.error().message, "cameras[0]: type \"orthographic\" is not supported"));
+}
+
+TEST(ModelLoading, OrthographicCameraFieldsAreCheckedByName) {
+    struct Case {
+        nlohmann::json ortho;
+        const char* message;
+    } cases[] = {
+        {{{"xmag", 0}, {"ymag", 1}, {"znear", 0}, {"zfar", 10}}, "cameras[0].orthographic.xmag: must be finite and not 0"},
+        {{{"xmag", 1}, {"ymag", 0}, {"znear", 0}, {"zfar", 10}}, "cameras[0].orthographic.ymag: must be finite and not 0"},
+        {{{"xmag", 1}, {"ymag", 1}, {"znear", -1}, {"zfar", 10}}, "cameras[0].orthographic.znear: must be >= 0"},
+        {{{"xmag", 1}, {"ymag", 1}, {"znear", 2}, {"zfar", 1}}, "cameras[0].orthographic.zfar: must be finite and > znear"},
+    };
+    for (const Case& c : cases) {
+        test::GltfBuilder b;
+        b.triangle();
+        b.doc["cameras"] = {{{"type", "orthographic"}, {"orthographic", c.ortho}}};
+        b.doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
+        b.doc["scenes"][0]["nodes"] = {0, 1};
+        fs::path p = scratch("ortho-bad") / "c.gltf";
+        test::write_file(p, b.gltf());
+        EXPECT_TRUE(Contains(error_of(p), c.message)) << c.message;
+    }
 }
 
 TEST(ModelLoading, MaterialFactorsMapToThePhongCoefficients) {
@@ -561,6 +595,153 @@ TEST(ModelLoading, DefaultSceneFramesTheModelAndAddsALightRig) {
     EXPECT_GT(s->camera.far_plane, d + r);
     EXPECT_GT(s->camera.eye.y, 0);
     EXPECT_GT(s->camera.eye.z, 0);
+}
+
+// The scene file's side of the default rig: a placed model and no "lights" key gets the model
+// file's rig in the scene camera's frame; an explicit empty list or a scene of shapes does not.
+TEST(ModelLoading, SceneThatPlacesAModelAndHasNoLightsGetsTheDefaultRig) {
+    fs::path dir = scratch("scene-rig");
+    fs::copy_file(sample("SimpleMeshes"), dir / "SimpleMeshes.gltf");
+    test::write_file(dir / "rig.json", R"({"camera": {"eye": [3, 1, 4]}, "objects": [{"mesh": "SimpleMeshes.gltf"}]})");
+    test::write_file(dir / "dark.json", R"({"objects": [{"mesh": "SimpleMeshes.gltf"}], "lights": []})");
+    test::write_file(dir / "ambient.json", R"({"objects": [{"mesh": "SimpleMeshes.gltf"}], "ambient": 0.3})");
+    test::write_file(dir / "shapes.json", R"({"objects": [{"shape": {"type": "sphere"}}]})");
+
+    Result<Scene> rig = load_scene(dir / "rig.json");
+    ASSERT_TRUE(rig.ok()) << rig.error().message;
+    std::vector<Light> expected = default_light_rig(rig->camera);
+    ASSERT_EQ(rig->lights.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(rig->lights[i].type, LightType::directional);
+        expect_vec3(rig->lights[i].direction, expected[i].direction, 0);
+        expect_vec3(rig->lights[i].diffuse, expected[i].diffuse, 0);
+    }
+    // The key light comes from the camera's side of the model (the rig is in its frame).
+    EXPECT_LT(glm::dot(rig->lights[0].direction, glm::normalize(rig->camera.eye - rig->camera.target)), 0);
+    expect_vec3(rig->global_ambient, dvec3(default_rig_ambient), 0);
+
+    Result<Scene> dark = load_scene(dir / "dark.json");
+    ASSERT_TRUE(dark.ok()) << dark.error().message;
+    EXPECT_TRUE(dark->lights.empty());
+    Result<Scene> ambient = load_scene(dir / "ambient.json");
+    ASSERT_TRUE(ambient.ok()) << ambient.error().message;
+    EXPECT_EQ(ambient->lights.size(), 3u);
+    expect_vec3(ambient->global_ambient, dvec3(0.3), 0);
+    Result<Scene> shapes = load_scene(dir / "shapes.json");
+    ASSERT_TRUE(shapes.ok()) << shapes.error().message;
+    EXPECT_TRUE(shapes->lights.empty());
+}
+
+// Every corner of the box lies inside the image (NDC in [-1, 1], depth in [0, 1]).
+void expect_framed(const Scene& s, dvec3 lo, dvec3 hi) {
+    dmat4 vp = projection_matrix(s.camera, double(s.render.width) / s.render.height) * view_matrix(s.camera);
+    for (int k = 0; k < 8; ++k) {
+        dvec3 p((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
+        glm::dvec4 c = vp * glm::dvec4(p, 1.0);
+        for (int a = 0; a < 2; ++a) EXPECT_LE(std::abs(c[a] / c.w), 1.0) << "corner " << k << " axis " << a;
+        EXPECT_GE(c.z / c.w, 0.0);
+        EXPECT_LE(c.z / c.w, 1.0);
+    }
+}
+
+TEST(ModelLoading, CameraAutoFramesEveryObjectOfTheScene) {
+    // Two spheres far apart: the default camera (eye [0, 0, 5]) sees neither whole.
+    const std::string objects = R"("objects": [{"shape": {"type": "sphere"}, "translate": [-6, 0, 0]},
+                                               {"shape": {"type": "sphere"}, "translate": [6, 2, -3]}])";
+    Result<Scene> s = parse_scene("{\"camera\": \"auto\", " + objects + "}", "a.json", ".");
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    expect_vec3(s->camera.target, dvec3(0, 1, -1.5), 1e-3); // the box's centre (of the tessellated spheres)
+    expect_vec3(glm::normalize(s->camera.eye - s->camera.target), glm::normalize(dvec3(1, 0.8, 2)), 1e-12);
+    expect_framed(*s, dvec3(-7, -1, -4), dvec3(7, 3, 1));
+
+    // --camera auto keeps the file's view direction (here straight from the front) and projection.
+    LoadOptions o;
+    o.camera.pick = CameraRequest::Pick::automatic;
+    Result<Scene> f = parse_scene("{\"camera\": {\"projection\": \"orthographic\"}, " + objects + "}", "a.json", ".", o);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    EXPECT_EQ(f->camera.projection, Projection::orthographic);
+    expect_vec3(glm::normalize(f->camera.eye - f->camera.target), dvec3(0, 0, 1), 1e-12);
+    expect_framed(*f, dvec3(-7, -1, -4), dvec3(7, 3, 1));
+
+    // --eye and --target set the direction that auto keeps.
+    o.camera.eye = dvec3(0, 10, 0.01);
+    o.camera.target = dvec3(0, 0, 0);
+    Result<Scene> t = parse_scene("{" + objects + "}", "a.json", ".", o);
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    expect_vec3(glm::normalize(t->camera.eye - t->camera.target), glm::normalize(dvec3(0, 10, 0.01)), 1e-12);
+    expect_framed(*t, dvec3(-7, -1, -4), dvec3(7, 3, 1));
+}
+
+TEST(ModelLoading, CameraFlagsOverrideTheFileAndNameThemselvesWhenTheyClash) {
+    LoadOptions o;
+    o.camera.eye = dvec3(1, 2, 3);
+    o.camera.fov_y_deg = 30;
+    Result<Scene> s = parse_scene(R"({"camera": {"projection": "orthographic"}, "objects": [{"shape": {"type": "sphere"}}]})",
+                                  "a.json", ".", o);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    expect_vec3(s->camera.eye, dvec3(1, 2, 3), 0);
+    EXPECT_EQ(s->camera.fov_y_deg, 30);
+    EXPECT_EQ(s->camera.projection, Projection::perspective); // --fov makes it perspective
+
+    LoadOptions clash;
+    clash.camera.target = dvec3(0, 0, 5); // the default eye
+    Result<Scene> c = parse_scene(R"({"objects": [{"shape": {"type": "sphere"}}]})", "a.json", ".", clash);
+    ASSERT_FALSE(c.ok());
+    EXPECT_TRUE(Contains(c.error().message, "--target: the camera's eye and target must differ")) << c.error().message;
+    LoadOptions up;
+    up.camera.up = dvec3(0, 0, -2);
+    c = parse_scene(R"({"objects": [{"shape": {"type": "sphere"}}]})", "a.json", ".", up);
+    ASSERT_FALSE(c.ok());
+    EXPECT_TRUE(Contains(c.error().message, "--up: up (0,0,-2) must not be parallel")) << c.error().message;
+}
+
+// --camera INDEX|NAME: that camera of the first model a scene places, over the scene's own camera.
+TEST(ModelLoading, CameraFlagPicksACameraOfTheFirstPlacedModel) {
+    test::GltfBuilder b;
+    b.triangle();
+    b.doc["cameras"] = {{{"type", "perspective"}, {"name", "front"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}},
+                        {{"type", "orthographic"}, {"name", "top"}, {"orthographic", {{"xmag", 2}, {"ymag", 2}, {"znear", 0}, {"zfar", 20}}}}};
+    b.doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
+    b.doc["nodes"].push_back({{"camera", 1}, {"translation", {0, 5, 0}}, {"rotation", {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)}}});
+    b.doc["scenes"][0]["nodes"] = {0, 1, 2};
+    fs::path dir = scratch("scene-camera-flag");
+    test::write_file(dir / "m.gltf", b.gltf());
+    test::write_file(dir / "s.json", R"({"camera": {"eye": [9, 9, 9]},
+                                         "objects": [{"mesh": "m.gltf", "translate": [1, 0, 0], "scale": 2}]})");
+    LoadOptions o;
+    o.camera.pick = CameraRequest::Pick::name;
+    o.camera.name = "top";
+    Result<Scene> s = load_scene(dir / "s.json", o);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    EXPECT_EQ(s->camera.projection, Projection::orthographic);
+    expect_vec3(s->camera.eye, dvec3(1, 10, 0), 1e-12); // placed by the object's transform
+    EXPECT_NEAR(s->camera.ymag, 4, 1e-12);               // and scaled with it
+    EXPECT_EQ(s->lights.size(), 3u);                     // the rig, in that camera's frame
+    expect_vec3(s->lights[0].direction, default_light_rig(s->camera)[0].direction, 0);
+
+    o.camera.pick = CameraRequest::Pick::index;
+    o.camera.index = 7;
+    Result<Scene> missing = load_scene(dir / "s.json", o);
+    ASSERT_FALSE(missing.ok());
+    EXPECT_TRUE(Contains(missing.error().message, "cameras: camera 7 was asked for; the file has 2"))
+        << missing.error().message;
+    test::write_file(dir / "shapes.json", R"({"objects": [{"shape": {"type": "sphere"}}]})");
+    Result<Scene> none = load_scene(dir / "shapes.json", o);
+    ASSERT_FALSE(none.ok());
+    EXPECT_TRUE(Contains(none.error().message, "--camera 7: the scene places no model file")) << none.error().message;
+
+    // A model file rendered directly: the same pick, and auto ignores the file's camera.
+    Result<Scene> direct = load_scene_file(dir / "m.gltf", o);
+    ASSERT_FALSE(direct.ok());
+    o.camera.index = 1;
+    direct = load_scene_file(dir / "m.gltf", o);
+    ASSERT_TRUE(direct.ok()) << direct.error().message;
+    EXPECT_EQ(direct->camera.projection, Projection::orthographic);
+    o.camera.pick = CameraRequest::Pick::automatic;
+    direct = load_scene_file(dir / "m.gltf", o);
+    ASSERT_TRUE(direct.ok()) << direct.error().message;
+    EXPECT_EQ(direct->camera.projection, Projection::perspective);
+    expect_vec3(glm::normalize(direct->camera.eye - direct->camera.target), glm::normalize(dvec3(1, 0.8, 2)), 1e-12);
 }
 
 } // namespace

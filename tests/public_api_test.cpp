@@ -74,6 +74,25 @@ TEST(PublicApi, ValidateSceneRefusesWhatAFileCouldNotSay) {
     scene.camera.target = scene.camera.eye;
     EXPECT_FALSE(validate_scene(scene).ok());
     scene.camera = Camera{};
+    // An orthographic camera in code: its size is checked, its fov is not (it has none), and
+    // near may be 0.
+    scene.camera.projection = Projection::orthographic;
+    scene.camera.fov_y_deg = 0;
+    scene.camera.near_plane = 0;
+    EXPECT_TRUE(validate_scene(scene).ok());
+    scene.camera.ymag = 0;
+    s = validate_scene(scene);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().message, "camera.ymag: must be finite and > 0, got 0");
+    scene.camera.ymag = 1;
+    scene.camera.xmag = -1;
+    EXPECT_FALSE(validate_scene(scene).ok());
+    scene.camera.projection = Projection::perspective;
+    scene.camera.xmag = 0;
+    s = validate_scene(scene);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().message, "camera.fov_y_deg: must be in (0, 180), got 0");
+    scene.camera = Camera{};
     auto mesh = std::make_shared<Mesh>();
     mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     mesh->add_face({0, 1, 3});

@@ -1007,5 +1007,32 @@ TEST(SceneJson, LoadSceneReportsAMissingFile) {
     EXPECT_EQ(s.error().message, "no/such/scene.json: cannot open the scene file: no such file");
 }
 
+TEST(SceneJson, OrthographicCameraTakesHeightOrHalfExtents) {
+    Scene h = scene_of(scene_with(R"(, "camera": {"projection": "orthographic", "height": 3, "near": 0})"));
+    EXPECT_EQ(h.camera.projection, Projection::orthographic);
+    EXPECT_EQ(h.camera.ymag, 1.5);
+    EXPECT_EQ(h.camera.xmag, 0); // from the image's aspect
+    EXPECT_EQ(h.camera.near_plane, 0);
+    Scene m = scene_of(scene_with(R"(, "camera": {"projection": "orthographic", "xmag": 4, "ymag": 2})"));
+    EXPECT_EQ(m.camera.xmag, 4);
+    EXPECT_EQ(m.camera.ymag, 2);
+    Scene p = scene_of(scene_with(R"(, "camera": {"projection": "perspective", "fov_y_deg": 30})"));
+    EXPECT_EQ(p.camera.projection, Projection::perspective);
+
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "fov_y_deg": 30})")),
+                         "camera.fov_y_deg: belongs to a perspective camera"));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"xmag": 1})")),
+                         "camera.xmag: belongs to an orthographic camera"));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "height": 2, "ymag": 1})")),
+                         "camera.ymag: cannot be combined with height"));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "height": -2})")),
+                         "camera.height"));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "near": -1})")),
+                         "camera.near"));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "oblique"})")), "camera.projection"));
+    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": "front")")),
+                         "camera: expected a camera object or \"auto\", got \"front\""));
+}
+
 } // namespace
 } // namespace glint

@@ -166,8 +166,10 @@ int run_render(const std::vector<std::string>& argv) {
         std::fputs(format_help("glint render SCENE -o OUT.png|OUT.exr|OUT.pfm|- [options]",
                                "Renders SCENE (a glint scene .json, '-' for a .json scene on stdin, or a model file: "
                                ".gltf, .glb, .obj) offscreen with Vulkan and writes a PNG, EXR and/or PFM. A model "
-                               "file gets a camera framing it and, if it has no lights, a default light rig "
-                               "(docs/scene-format.md). Options override the scene file. Output files are written "
+                               "file gets a camera framing it (unless it has one; --camera auto frames it anyway) "
+                               "and, if it has no lights, a default light rig, as does a scene that places a model "
+                               "and has no lights (docs/scene-format.md). Options override the scene file; the "
+                               "camera flags are applied before the rig is set in the camera's frame. Output files are written "
                                "whole or not at all. PNG and EXR files record what made them (glint version and "
                                "commit, device, driver, these options, the scene's SHA-256) as text; glint diff "
                                "prints it on a mismatch.\n\n"

@@ -89,6 +89,57 @@ Status apply_flags(const Args& args, Scene& scene) {
     return Ok{};
 }
 
+// X,Y,Z: three finite numbers within the scene file's coordinate limit.
+Result<dvec3> parse_vec3(const std::string& flag, const std::string& text) {
+    dvec3 v;
+    std::stringstream ss(text);
+    std::string item;
+    int n = 0;
+    while (std::getline(ss, item, ',')) {
+        if (n == 3) return input_error(flag + ": expected X,Y,Z (three numbers), got '" + text + "'");
+        auto x = parse_double(item, flag, -1e12, 1e12);
+        if (!x) return x.error();
+        v[n++] = *x;
+    }
+    if (n != 3) return input_error(flag + ": expected X,Y,Z (three numbers), got '" + text + "'");
+    return v;
+}
+
+// --camera and --eye/--target/--up/--fov. Values are checked here; how they combine with the
+// file's camera (an eye at the target, say) is checked once the scene is loaded.
+Result<CameraRequest> camera_request(const Args& args) {
+    CameraRequest c;
+    if (auto v = args.get("--camera")) {
+        if (v->empty()) return input_error("--camera: expected auto, a camera index or a camera name, got ''");
+        if (*v == "auto") {
+            c.pick = CameraRequest::Pick::automatic;
+        } else if (std::all_of(v->begin(), v->end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+            auto n = parse_int(*v, "--camera", 0, 1 << 20);
+            if (!n) return n.error();
+            c.pick = CameraRequest::Pick::index;
+            c.index = size_t(*n);
+        } else {
+            c.pick = CameraRequest::Pick::name;
+            c.name = *v;
+        }
+    }
+    for (auto [flag, target] : {std::pair{"--eye", &c.eye}, std::pair{"--target", &c.target}, std::pair{"--up", &c.up}}) {
+        if (auto v = args.get(flag)) {
+            auto x = parse_vec3(flag, *v);
+            if (!x) return x.error();
+            *target = *x;
+        }
+    }
+    if (c.up && glm::length(*c.up) == 0) return input_error("--up: must not be the zero vector");
+    if (auto v = args.get("--fov")) {
+        auto x = parse_double(*v, "--fov", 0.0, 180.0);
+        if (!x) return x.error();
+        if (!(*x > 0 && *x < 180)) return input_error("--fov: expected degrees in (0, 180), got '" + *v + "'");
+        c.fov_y_deg = *x;
+    }
+    return c;
+}
+
 } // namespace
 
 const std::vector<OptionSpec>& scene_flag_specs() {
@@ -108,6 +159,12 @@ const std::vector<OptionSpec>& scene_flag_specs() {
         {"--light-cutoff", "", "E", "Phong: also skip per tile the weakest lights whose bounded contributions add "
                                     "up to <= E/255 (no pixel moves by more; default 0)"},
         {"--compat", "", "MODE", "gl: reproduce OpenGL fixed-function (Blinn, GL defaults, clamped vertex colours)"},
+        {"--camera", "", "auto|INDEX|NAME", "auto: frame the whole scene from the camera's view direction; INDEX or NAME: "
+                                            "that glTF camera of the model (of a scene's first placed model)"},
+        {"--eye", "", "X,Y,Z", "camera position (overrides the file's camera)"},
+        {"--target", "", "X,Y,Z", "point the camera looks at"},
+        {"--up", "", "X,Y,Z", "camera up vector"},
+        {"--fov", "", "DEG", "vertical field of view in (0, 180); makes an orthographic camera perspective"},
     };
     return specs;
 }
@@ -135,6 +192,7 @@ Result<std::vector<Shading>> parse_shading_list(const std::string& flag, const s
 Status check_scene_flags(const Args& args) {
     LoadOptions load;
     if (Status s = set_enum<Compat>(args, "--compat", load.compat, {{"gl", Compat::gl}, {"none", Compat::none}}); !s) return s;
+    if (auto c = camera_request(args); !c) return c.error();
     Scene scratch;
     return apply_flags(args, scratch);
 }
@@ -173,6 +231,9 @@ Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, b
     LoadOptions load;
     if (Status s = set_enum<Compat>(args, "--compat", load.compat, {{"gl", Compat::gl}, {"none", Compat::none}}); !s)
         return s.error();
+    auto camera = camera_request(args);
+    if (!camera) return camera.error();
+    load.camera = *camera;
     std::vector<std::string> warnings;
     Result<Scene> scene = input_error("");
     if (path == "-") {

@@ -1,6 +1,8 @@
 // The flags that pick and adjust a scene, shared by render, truth and sweep: --compat, --size,
 // --shading, --specular, --viewer, --two-sided, --flat-convention, --no-gouraud-specular, --msaa,
-// --area-samples, --srgb. Flags override the file, which is loaded with the --compat defaults.
+// --area-samples, --srgb, --light-culling, --light-cutoff, and the camera: --camera auto|INDEX|NAME,
+// --eye, --target, --up, --fov. Flags override the file, which is loaded with the --compat defaults
+// (the camera flags are applied by the loader, before a default light rig is set in its frame).
 #pragma once
 
 #include "cli/args.h"

@@ -959,36 +959,53 @@ private:
                      (names.empty() ? " (the file has none)" : " (the file has " + names + ")"));
             }
         }
-        if (wanted >= 0 && g_.cameras[size_t(wanted)].type != "perspective") {
-            fail(idx("cameras", size_t(wanted)) + ": type \"" + g_.cameras[size_t(wanted)].type +
-                 "\" is not supported; only perspective cameras");
-        }
-
-        bool skipped_ortho = false;
         for (const CameraPlacement& c : cameras_) {
-            const tinygltf::Camera& cam = g_.cameras[size_t(c.camera)];
-            if (wanted >= 0 ? c.camera != wanted : cam.type != "perspective") {
-                skipped_ortho |= wanted < 0;
-                continue;
-            }
-            model_.camera = camera(cam, idx("cameras", size_t(c.camera)), c.world);
+            if (wanted >= 0 && c.camera != wanted) continue;
+            model_.camera = camera(g_.cameras[size_t(c.camera)], idx("cameras", size_t(c.camera)), c.world);
             break;
         }
         if (asked && !model_.camera) fail(idx("cameras", size_t(wanted)) + ": no node of the scene places this camera");
-        if (skipped_ortho) model_.warnings.push_back("orthographic cameras are not supported and were skipped");
     }
 
+    // A perspective or orthographic camera placed by `world`. The file's aspectRatio (perspective)
+    // and xmag (orthographic) give way to the image's aspect, which the scene decides: glint keeps
+    // the vertical extent (yfov, ymag) and does not stretch the image.
     Camera camera(const tinygltf::Camera& cam, const std::string& path, const dmat4& world) const {
-        if (cam.type != "perspective") fail(path + ": type \"" + cam.type + "\" is not supported; only perspective");
-        const auto& p = cam.perspective;
-        if (!std::isfinite(p.yfov) || p.yfov <= 0 || p.yfov >= pi) {
-            fail(path + ".perspective.yfov: must be in (0, pi), got " + num(p.yfov));
+        const bool ortho = cam.type == "orthographic";
+        if (!ortho && cam.type != "perspective") {
+            fail(path + ".type: must be \"perspective\" or \"orthographic\", got \"" + cam.type + "\"");
         }
-        if (!std::isfinite(p.znear) || p.znear <= 0) fail(path + ".perspective.znear: must be > 0, got " + num(p.znear));
-        if (!std::isfinite(p.zfar) || (p.zfar != 0 && p.zfar <= p.znear)) {
-            fail(path + ".perspective.zfar: must be > znear (or absent), got " + num(p.zfar));
-        }
+        double znear, zfar;
         Camera c;
+        if (ortho) {
+            const auto& o = cam.orthographic;
+            if (!std::isfinite(o.xmag) || o.xmag == 0 || std::fabs(o.xmag) > model_io::max_coordinate)
+                fail(path + ".orthographic.xmag: must be finite and not 0, got " + num(o.xmag));
+            if (!std::isfinite(o.ymag) || o.ymag == 0 || std::fabs(o.ymag) > model_io::max_coordinate)
+                fail(path + ".orthographic.ymag: must be finite and not 0, got " + num(o.ymag));
+            if (!std::isfinite(o.znear) || o.znear < 0) fail(path + ".orthographic.znear: must be >= 0, got " + num(o.znear));
+            if (!std::isfinite(o.zfar) || o.zfar <= o.znear || o.zfar > 1e15)
+                fail(path + ".orthographic.zfar: must be finite and > znear (" + num(o.znear) + "), got " + num(o.zfar));
+            c.projection = Projection::orthographic;
+            // The spec asks for non-zero magnifications; a negative one would mirror the image,
+            // which no viewer does on purpose: glint takes the size.
+            c.ymag = std::fabs(o.ymag);
+            c.xmag = 0;
+            znear = o.znear;
+            zfar = o.zfar;
+        } else {
+            const auto& p = cam.perspective;
+            if (!std::isfinite(p.yfov) || p.yfov <= 0 || p.yfov >= pi) {
+                fail(path + ".perspective.yfov: must be in (0, pi), got " + num(p.yfov));
+            }
+            if (!std::isfinite(p.znear) || p.znear <= 0) fail(path + ".perspective.znear: must be > 0, got " + num(p.znear));
+            if (!std::isfinite(p.zfar) || (p.zfar != 0 && p.zfar <= p.znear)) {
+                fail(path + ".perspective.zfar: must be > znear (or absent), got " + num(p.zfar));
+            }
+            c.fov_y_deg = p.yfov * 180.0 / pi;
+            znear = p.znear;
+            zfar = p.zfar;
+        }
         c.eye = dvec3(world * glm::dvec4(0, 0, 0, 1));
         dvec3 forward = glm::dmat3(world) * dvec3(0, 0, -1);
         dvec3 up = glm::dmat3(world) * dvec3(0, 1, 0);
@@ -1000,10 +1017,9 @@ private:
         double distance = std::max(glm::length(center - c.eye), 1.0);
         c.target = c.eye + forward * distance;
         c.up = glm::normalize(up);
-        c.fov_y_deg = p.yfov * 180.0 / pi;
-        c.near_plane = p.znear;
-        if (p.zfar > 0) {
-            c.far_plane = p.zfar;
+        c.near_plane = znear;
+        if (zfar > 0) {
+            c.far_plane = zfar;
         } else {
             // Infinite projection: far enough to hold the whole model.
             double reach = glm::length(center - c.eye) + 0.5 * glm::length(model_.bounds_max - model_.bounds_min);

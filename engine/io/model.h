@@ -40,11 +40,10 @@ struct Model {
 };
 
 struct ModelOptions {
-    // Which of a glTF file's cameras becomes Model::camera. Neither set: the first perspective
-    // camera that a node of the scene places (orthographic ones are skipped with a warning).
-    // Set: that camera (index into the file's `cameras`, or its `name`); an error if there is none
-    // such, or it is orthographic, or no node places it. OBJ files have no cameras: a request for
-    // one is an error.
+    // Which of a glTF file's cameras becomes Model::camera. Neither set: the first camera
+    // (perspective or orthographic) that a node of the scene places. Set: that camera (index into
+    // the file's `cameras`, or its `name`); an error if there is none such, or no node places it.
+    // OBJ files have no cameras: a request for one is an error.
     std::optional<size_t> camera_index;
     std::optional<std::string> camera_name;
 };

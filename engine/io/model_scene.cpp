@@ -1,6 +1,7 @@
 #include "io/model_scene.h"
 
 #include "io/scene_defaults.h"
+#include "scene/framing.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,26 +9,6 @@
 namespace glint {
 
 namespace {
-
-constexpr double default_fov_y_deg = 40;
-constexpr double rig_ambient = 0.1;
-
-// Framing camera: the bounding sphere fills the smaller image side with a 10% margin.
-Camera framing_camera(const Model& model) {
-    dvec3 center = 0.5 * (model.bounds_min + model.bounds_max);
-    double radius = 0.5 * glm::length(model.bounds_max - model.bounds_min);
-    if (!(radius > 1e-9)) radius = 1; // a point or an empty model: a unit sphere around it
-    double half_fov = 0.5 * glm::radians(default_fov_y_deg);
-    double distance = 1.1 * radius / std::sin(half_fov);
-    Camera c;
-    c.fov_y_deg = default_fov_y_deg;
-    c.target = center;
-    c.eye = center + glm::normalize(dvec3(1, 0.8, 2)) * distance;
-    c.up = dvec3(0, 1, 0);
-    c.near_plane = std::max(distance - 2 * radius, distance * 1e-3);
-    c.far_plane = distance + 2 * radius;
-    return c;
-}
 
 Light directional(dvec3 travel, double diffuse, double specular) {
     Light l;
@@ -39,9 +20,11 @@ Light directional(dvec3 travel, double diffuse, double specular) {
     return l;
 }
 
+} // namespace
+
 // Key, fill and back light in the camera's frame (right r, up u, toward the viewer b), so the rig
 // lights what the camera sees whichever way it looks. Each vector is where the light comes from.
-std::vector<Light> light_rig(const Camera& c) {
+std::vector<Light> default_light_rig(const Camera& c) {
     dvec3 b = glm::normalize(c.eye - c.target);
     dvec3 r = glm::normalize(glm::cross(c.up, b));
     dvec3 u = glm::cross(b, r);
@@ -52,14 +35,14 @@ std::vector<Light> light_rig(const Camera& c) {
     };
 }
 
-} // namespace
-
-Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& source) {
+Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& source, const CameraRequest& camera) {
     if (model.objects.empty()) return input_error(source.string() + ": the model has no triangles to draw");
     SceneDefaults defaults = scene_defaults(Compat::none);
     Scene scene;
     scene.source = source;
-    scene.camera = model.camera ? *model.camera : framing_camera(model);
+    // --camera auto starts from the default framing's direction, not the file's camera.
+    const bool own = model.camera && camera.pick != CameraRequest::Pick::automatic;
+    scene.camera = own ? *model.camera : default_framing(model.bounds_min, model.bounds_max);
     scene.render.width = 512;
     scene.render.height = 512;
     scene.render.shading = Shading::phong;
@@ -73,9 +56,13 @@ Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& 
     for (Object& o : scene.objects) {
         if (o.material >= scene.materials.size()) o.material = 0; // loaders never do this; stay safe
     }
+    // Without overrides, the automatic framing is the default framing made above.
+    if (camera.overrides()) {
+        if (Status s = apply_camera_request(scene, camera); !s) return s.error();
+    }
     if (model.lights.empty()) {
-        scene.lights = light_rig(scene.camera);
-        scene.global_ambient = dvec3(rig_ambient);
+        scene.lights = default_light_rig(scene.camera);
+        scene.global_ambient = dvec3(default_rig_ambient);
     } else {
         scene.lights = model.lights;
         scene.global_ambient = defaults.global_ambient;

@@ -1,6 +1,7 @@
 // A Scene around one model file, for `glint render model.gltf|.glb|.obj`.
 #pragma once
 
+#include "io/camera_request.h"
 #include "io/model.h"
 
 #include <glint/result.h>
@@ -20,7 +21,17 @@ namespace glint {
 //   behind above) and global ambient 0.1; with the model's own lights the ambient is 0.05 (the
 //   scene file's default);
 // - image 512x512, black background, Phong shading, the scene file's other render defaults.
-// An input error if the model has nothing to draw. `source` becomes Scene::source.
-Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& source);
+// `camera` (the command line's --camera/--eye/...) is applied before the rig is set, so the rig
+// follows it; Pick::automatic ignores the model's own camera; index/name picks were given to
+// load_model already. An input error if the model has nothing to draw, or the request makes a
+// degenerate camera. `source` becomes Scene::source.
+Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& source,
+                               const CameraRequest& camera = {});
+
+// The three-light rig above, in the frame of `camera`; also what a scene file that places a model
+// and has no "lights" gets.
+std::vector<Light> default_light_rig(const Camera& camera);
+// The global ambient that goes with the rig.
+inline constexpr double default_rig_ambient = 0.1;
 
 } // namespace glint

@@ -22,10 +22,10 @@ Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptio
                                " (expected .json, .gltf, .glb, .obj)");
         return load_scene(path, options);
     }
-    auto model = load_model(path);
+    auto model = load_model(path, model_camera_options(options.camera));
     if (!model) return model.error();
     if (warnings) warnings->insert(warnings->end(), model->warnings.begin(), model->warnings.end());
-    auto scene = scene_from_model(*model, path);
+    auto scene = scene_from_model(*model, path, options.camera);
     if (!scene) return scene;
     // A model file has no render section to keep: the compat mode's render defaults apply.
     SceneDefaults d = scene_defaults(options.compat);

@@ -7,6 +7,7 @@
 #include "io/scene_json.h"
 
 #include "io/json_reader.h"
+#include "io/model_scene.h"
 #include "io/scene_defaults.h"
 #include "scene/shading_names.h"
 #include "scene/tessellation_level.h"
@@ -80,6 +81,8 @@ struct Context {
     bool file_has_camera = false;   // the scene file has a "camera" section
     std::string camera_from;        // JSON path of the mesh object whose model camera is used
     bool camera_chosen = false;     // ... because that object asked for it by name or index
+    bool camera_auto = false;       // the file's "camera" is "auto"
+    bool cli_camera_used = false;   // --camera INDEX|NAME went to the first placed model
     std::map<std::string, LoadedModel> models; // by resolved path + camera choice
 };
 
@@ -104,8 +107,25 @@ void parse_camera(const Json& j, Camera& camera) {
     if (auto v = r.vec3("eye", max_coordinate)) camera.eye = *v;
     if (auto v = r.vec3("target", max_coordinate)) camera.target = *v;
     if (auto v = r.vec3("up", max_coordinate)) camera.up = *v;
-    if (auto v = r.number("fov_y_deg", {0, 180, true, true})) camera.fov_y_deg = *v;
-    if (auto v = r.number("near", positive_length)) camera.near_plane = *v;
+    if (auto v = r.enumeration<Projection>(
+            "projection", {{"perspective", Projection::perspective}, {"orthographic", Projection::orthographic}}))
+        camera.projection = *v;
+    const bool ortho = camera.projection == Projection::orthographic;
+    if (ortho) {
+        // The view's size in world units: "height" (full height), or glTF's half-extents.
+        r.forbid("fov_y_deg", "belongs to a perspective camera; an orthographic one takes height or xmag/ymag");
+        if (r.has("height")) r.forbid("ymag", "cannot be combined with height (height = 2 ymag); give one");
+        if (auto v = r.number("height", positive_length)) camera.ymag = 0.5 * *v;
+        if (auto v = r.number("ymag", positive_length)) camera.ymag = *v;
+        if (auto v = r.number("xmag", positive_length)) camera.xmag = *v;
+        // The eye is a plane, not a point: near may be 0 (not behind it).
+        if (auto v = r.number("near", {0, max_coordinate})) camera.near_plane = *v;
+    } else {
+        for (const char* key : {"height", "xmag", "ymag"})
+            r.forbid(key, "belongs to an orthographic camera; add \"projection\": \"orthographic\"");
+        if (auto v = r.number("fov_y_deg", {0, 180, true, true})) camera.fov_y_deg = *v;
+        if (auto v = r.number("near", positive_length)) camera.near_plane = *v;
+    }
     if (auto v = r.number("far", {0, 1e7, true})) camera.far_plane = *v;
     r.finish();
 
@@ -475,10 +495,16 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
         "shading", shading_names);
 
     ModelOptions model_options;
+    // --camera INDEX|NAME takes the first placed model's camera, whatever the file says.
+    const bool cli_camera = mesh && ctx.options.camera.picks_model_camera() && !ctx.cli_camera_used;
     if (mesh) {
         model_options = parse_model_camera(r);
         if (r.has("camera") && ctx.file_has_camera) {
             fail(r.path_of("camera"), "the scene file has its own \"camera\"; remove one of the two");
+        }
+        if (cli_camera) {
+            model_options = model_camera_options(ctx.options.camera);
+            ctx.cli_camera_used = true;
         }
     }
     LoadedModel* loaded = mesh ? &load_mesh_model(*mesh, r.path_of("mesh"), model_options, ctx) : nullptr;
@@ -554,19 +580,32 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
         light.direction = glm::normalize(linear * light.direction);
         scene.lights.push_back(light);
     }
-    // The first model camera wins, unless a later object chooses one explicitly (once).
+    // The first model camera wins, unless a later object chooses one explicitly (once); with
+    // --camera INDEX|NAME, the flag's pick from the first model, and nothing the file says.
+    auto place_camera = [&](const Camera& c) {
+        scene.camera = c;
+        scene.camera.eye = dvec3(object.transform * glm::dvec4(c.eye, 1.0));
+        scene.camera.target = dvec3(object.transform * glm::dvec4(c.target, 1.0));
+        scene.camera.up = linear * c.up;
+        // An orthographic view keeps its size relative to the model under the object's scale.
+        const double scale = glm::length(linear * glm::normalize(c.up));
+        scene.camera.xmag = c.xmag * scale;
+        scene.camera.ymag = c.ymag * scale;
+    };
+    if (ctx.options.camera.picks_model_camera()) {
+        if (cli_camera && model.camera) {
+            place_camera(*model.camera);
+            ctx.camera_from = "--camera";
+            ctx.camera_chosen = true;
+        }
+        return;
+    }
     const bool explicit_choice = r.has("camera");
     if (explicit_choice && ctx.camera_chosen) {
         fail(r.path_of("camera"), ctx.camera_from + " already chose the scene's camera; only one object may");
     }
     if (model.camera && !ctx.file_has_camera && (explicit_choice || ctx.camera_from.empty())) {
-        const Camera& c = *model.camera;
-        scene.camera.eye = dvec3(object.transform * glm::dvec4(c.eye, 1.0));
-        scene.camera.target = dvec3(object.transform * glm::dvec4(c.target, 1.0));
-        scene.camera.up = linear * c.up;
-        scene.camera.fov_y_deg = c.fov_y_deg;
-        scene.camera.near_plane = c.near_plane;
-        scene.camera.far_plane = c.far_plane;
+        place_camera(*model.camera);
         ctx.camera_from = mesh_path;
         ctx.camera_chosen = explicit_choice;
     }
@@ -797,9 +836,13 @@ Scene parse_document(const Json& doc, Context& ctx) {
     Scene scene;
     ObjectReader root(doc, "", "a scene");
 
-    if (const Json* j = root.get("camera")) parse_camera(*j, scene.camera);
-    else parse_camera(Json::object(), scene.camera); // defaults still pass the same checks
-    ctx.file_has_camera = root.has("camera");
+    // "camera": "auto" frames every object after they are placed (apply_camera_request).
+    const Json* camera = root.get("camera");
+    ctx.camera_auto = camera && camera->is_string() && camera->get<std::string>() == "auto";
+    if (camera && camera->is_string() && !ctx.camera_auto)
+        fail("camera", "expected a camera object or \"auto\", got " + describe(*camera));
+    parse_camera(camera && !ctx.camera_auto ? *camera : Json::object(), scene.camera); // defaults pass the same checks
+    ctx.file_has_camera = camera != nullptr;
     if (const Json* j = root.get("image")) parse_image(*j, scene.render);
     parse_render(root.get("render"), scene.render, ctx.defaults);
     scene.global_ambient = root.color("ambient", max_light_color).value_or(ctx.defaults.global_ambient);
@@ -836,6 +879,21 @@ Scene parse_document(const Json& doc, Context& ctx) {
         }
     }
     root.finish();
+
+    const CameraRequest& request = ctx.options.camera;
+    if (request.picks_model_camera() && !ctx.cli_camera_used)
+        fail("", "--camera " + (request.pick == CameraRequest::Pick::index ? std::to_string(request.index)
+                                                                           : "\"" + request.name + "\"") +
+                     ": the scene places no model file (a \"mesh\" object) to take a camera from");
+    if (ctx.camera_auto || request.pick == CameraRequest::Pick::automatic || request.overrides()) {
+        if (Status s = apply_camera_request(scene, request, ctx.camera_auto); !s) fail("", s.error().message);
+    }
+    // A scene that places a model and says nothing of lights gets the model file's default rig,
+    // in the final camera's frame; "lights": [] keeps it dark on purpose.
+    if (!ctx.models.empty() && scene.lights.empty() && !root.has("lights")) {
+        scene.lights = default_light_rig(scene.camera);
+        if (!root.has("ambient")) scene.global_ambient = dvec3(default_rig_ambient);
+    }
     return scene;
 }
 
@@ -843,7 +901,7 @@ Scene parse_document(const Json& doc, Context& ctx) {
 
 Result<Scene> parse_scene(const std::string& text, const std::string& name,
                           const std::filesystem::path& base_dir, const LoadOptions& options) {
-    Context ctx{options, scene_defaults(options.compat), base_dir, {}, 0, false, {}, false, {}};
+    Context ctx{options, scene_defaults(options.compat), base_dir, {}, 0, false, {}, false, false, false, {}};
     try {
         Scene scene = parse_document(json_io::parse_json(text, max_nesting), ctx);
         scene.source = name;

@@ -1,6 +1,7 @@
 // Scene files (JSON). The format is documented in docs/scene-format.md.
 #pragma once
 
+#include "io/camera_request.h"
 #include "io/model.h"
 
 #include <glint/result.h>
@@ -26,6 +27,9 @@ struct LoadOptions {
     // Unset: parse_scene treats a `mesh` object as an input error ("model files are not supported
     // yet"); load_scene uses load_model.
     ModelLoader model_loader;
+    // The command line's camera choice and overrides; they win over the file's camera. An index
+    // or name picks that glTF camera of a model file, or of the first model a scene places.
+    CameraRequest camera;
 };
 
 // Parses and validates. Every error names the file, the JSON path (e.g. `lights[2].cutoff_deg`)

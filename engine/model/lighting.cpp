@@ -77,7 +77,7 @@ ShadeContext shade_context(const Scene& scene, const std::vector<PunctualLight>&
     ctx.global_ambient = scene.global_ambient;
     ctx.eye = scene.camera.eye;
     ctx.view_dir = infinite_view_dir(scene.camera);
-    ctx.infinite_viewer = r.viewer == Viewer::infinite;
+    ctx.infinite_viewer = effective_viewer(scene.camera, r.viewer) == Viewer::infinite;
     ctx.options.blinn = r.specular == SpecularModel::blinn;
     ctx.options.specular = r.shading == Shading::gouraud ? r.gouraud_specular : true;
     return ctx;

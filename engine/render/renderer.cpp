@@ -8,6 +8,7 @@
 #include "render/resource_budget.h"
 #include "render/spec_constants.h"
 #include "render/variant_key.h"
+#include "scene/camera.h"
 #include "scene/world.h"
 #include "vk/check.h"
 #include "vk/context.h"
@@ -236,7 +237,10 @@ struct Renderer::Impl {
 
     Status prepare(const Scene& scene, Target t) {
         auto t0 = Clock::now();
-        const RenderSettings& r = scene.render;
+        // The settings as drawn: an orthographic camera lights with the infinite viewer.
+        RenderSettings drawn = scene.render;
+        drawn.viewer = effective_viewer(scene.camera, drawn.viewer);
+        const RenderSettings& r = drawn;
         if (r.width < 1 || r.height < 1 || uint32_t(r.width) > ctx->info.max_image_dimension_2d ||
             uint32_t(r.height) > ctx->info.max_image_dimension_2d)
             return input_error("image size " + std::to_string(r.width) + "x" + std::to_string(r.height) +

@@ -39,8 +39,18 @@ Status check_camera(const Camera& c) {
     if (c.eye == c.target) return bad("camera.target", "must differ from camera.eye, both are " + vec(c.eye));
     if (glm::length(glm::cross(glm::normalize(c.target - c.eye), glm::normalize(c.up))) < 1e-9)
         return bad("camera.up", "must not be parallel to the view direction, got " + vec(c.up));
-    if (!(c.fov_y_deg > 0 && c.fov_y_deg < 180)) return bad("camera.fov_y_deg", "must be in (0, 180), got " + num(c.fov_y_deg));
-    if (!(c.near_plane > 0) || !std::isfinite(c.near_plane)) return bad("camera.near", "must be > 0, got " + num(c.near_plane));
+    if (c.projection == Projection::orthographic) {
+        if (!(c.ymag > 0) || !std::isfinite(c.ymag)) return bad("camera.ymag", "must be finite and > 0, got " + num(c.ymag));
+        if (!(c.xmag >= 0) || !std::isfinite(c.xmag))
+            return bad("camera.xmag", "must be finite and >= 0 (0: ymag x the image's aspect), got " + num(c.xmag));
+        if (!(c.near_plane >= 0) || !std::isfinite(c.near_plane))
+            return bad("camera.near", "must be >= 0 for an orthographic camera, got " + num(c.near_plane));
+    } else if (c.projection == Projection::perspective) {
+        if (!(c.fov_y_deg > 0 && c.fov_y_deg < 180)) return bad("camera.fov_y_deg", "must be in (0, 180), got " + num(c.fov_y_deg));
+        if (!(c.near_plane > 0) || !std::isfinite(c.near_plane)) return bad("camera.near", "must be > 0, got " + num(c.near_plane));
+    } else {
+        return bad("camera.projection", "must be perspective or orthographic, got " + std::to_string(int(c.projection)));
+    }
     if (!(c.far_plane > c.near_plane) || !std::isfinite(c.far_plane))
         return bad("camera.far", "must be > camera.near (" + num(c.near_plane) + "), got " + num(c.far_plane));
     return Ok{};

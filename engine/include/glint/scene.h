@@ -26,7 +26,16 @@ enum class SpecularModel : uint8_t { phong, blinn };   // (R.V)^n or (N.H)^n
 enum class Viewer : uint8_t { local, infinite };        // true V per point, or V = +Z in eye space
 enum class FlatConvention : uint8_t { centroid, provoking };
 enum class Compat : uint8_t { none, gl };
+enum class Projection : uint8_t { perspective, orthographic };
 
+// Perspective: rays leave `eye` through the pixels, fov_y_deg wide vertically.
+// Orthographic (glTF's xmag/ymag, half-extents in world units): rays are parallel to
+// target - eye and leave the plane through `eye`; ymag is half the view's height, xmag half its
+// width, and xmag = 0 means ymag x the image's aspect (no stretch, as perspective ignores glTF's
+// aspectRatio). The eye is at infinity, so an orthographic camera always lights with the infinite
+// viewer (V = the constant direction toward the viewer), whatever RenderSettings::viewer says:
+// effective_viewer() in scene/camera.h is the one place that decides. near_plane may be 0 (not
+// negative) for an orthographic camera.
 struct Camera {
     dvec3 eye{0, 0, 5};
     dvec3 target{0, 0, 0};
@@ -34,6 +43,9 @@ struct Camera {
     double fov_y_deg = 45;
     double near_plane = 0.1;
     double far_plane = 100;
+    Projection projection = Projection::perspective;
+    double xmag = 0; // orthographic only; 0: ymag x aspect
+    double ymag = 1; // orthographic only; > 0
 };
 
 struct RenderSettings {

@@ -71,6 +71,17 @@ put(S + "shading_unknown.json", scene(render={"shading": "toon"}), RENDER, 2, "r
 put(S + "area_samples_huge.json", scene(render={"area_samples": 4097}), RENDER, 2, "render.area_samples")
 put(S + "fov_180.json", scene(camera={"fov_y_deg": 180}), RENDER, 2, "camera.fov_y_deg")
 put(S + "eye_is_target.json", scene(camera={"eye": [0, 0, 0], "target": [0, 0, 0]}), RENDER, 2, "camera")
+put(S + "camera_ortho_with_fov.json", scene(camera={"projection": "orthographic", "fov_y_deg": 30}), RENDER, 2,
+    "camera.fov_y_deg")
+put(S + "camera_ortho_height_and_ymag.json",
+    scene(camera={"projection": "orthographic", "height": 2, "ymag": 1}), RENDER, 2, "camera.ymag")
+put(S + "camera_ortho_height_zero.json", scene(camera={"projection": "orthographic", "height": 0}), RENDER, 2,
+    "camera.height")
+put(S + "camera_ortho_near_negative.json", scene(camera={"projection": "orthographic", "near": -1}), RENDER, 2,
+    "camera.near")
+put(S + "camera_height_perspective.json", scene(camera={"height": 2}), RENDER, 2, "camera.height")
+put(S + "camera_projection_unknown.json", scene(camera={"projection": "fisheye"}), RENDER, 2, "camera.projection")
+put(S + "camera_string_not_auto.json", scene(camera="front"), RENDER, 2, "camera: expected a camera object or \"auto\"")
 put(S + "coordinate_huge.json", scene(camera={"eye": [1e300, 0, 0]}), RENDER, 2, "camera.eye[0]")
 put(S + "kd_negative.json", scene(materials={"m": {"kd": -1}}), RENDER, 2, "materials.m.kd")
 put(S + "shininess_huge.json", scene(materials={"m": {"shininess": 1e5}}), RENDER, 2, "materials.m.shininess")
@@ -276,6 +287,14 @@ gl("material_index_missing.gltf", with_("meshes", [{"primitives": [{"attributes"
    "material")
 gl("name_number.gltf", with_("nodes", [{"mesh": 0, "name": 42}]), "nodes[0].name: expected a string")
 gl("camera_not_object.gltf", gltf(cameras=[1]), "cameras[0]: expected an object")
+gl("camera_ortho_ymag_zero.gltf",
+   gltf(cameras=[{"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 0, "znear": 0, "zfar": 10}}],
+        nodes=[{"mesh": 0}, {"camera": 0, "translation": [0, 0, 5]}], scenes=[{"nodes": [0, 1]}]),
+   "cameras[0].orthographic.ymag")
+gl("camera_ortho_zfar_before_znear.gltf",
+   gltf(cameras=[{"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 1, "znear": 5, "zfar": 1}}],
+        nodes=[{"mesh": 0}, {"camera": 0, "translation": [0, 0, 5]}], scenes=[{"nodes": [0, 1]}]),
+   "cameras[0].orthographic.zfar")
 gl("camera_yfov_string.gltf", gltf(cameras=[{"type": "perspective", "perspective": {"yfov": "wide", "znear": 0.1}}]),
    "cameras[0].perspective.yfov")
 gl("nan_position.gltf",

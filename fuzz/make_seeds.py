@@ -90,6 +90,28 @@ for rel in ["tests/data/gltf/Box/Box.gltf", "tests/data/gltf/BoxVertexColors/Box
     body = struct.pack("<I", len(j)) + b"JSON" + j + struct.pack("<I", len(binary)) + b"BIN\0" + binary
     put("glb", os.path.basename(rel).replace(".gltf", ".glb"), b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body)
 
+# glTF features the test models do not have: a sparse accessor (over a bufferView, and over zeros)
+# and an orthographic camera.
+tri = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+sub = struct.pack("<2H", 1, 2) + struct.pack("<6f", 2, 0, 0, 0, 2, 0)
+data = tri + sub
+put("gltf", "SparseOrthographic.gltf", json.dumps({
+    "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1]}],
+    "nodes": [{"mesh": 0}, {"camera": 0, "translation": [0.5, 0.5, 3]}],
+    "cameras": [{"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 1, "znear": 0, "zfar": 10}}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}}]}],
+    "accessors": [
+        {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+         "sparse": {"count": 2, "indices": {"bufferView": 1, "componentType": 5123},
+                    "values": {"bufferView": 2}}},
+        {"componentType": 5126, "count": 3, "type": "VEC3",
+         "sparse": {"count": 2, "indices": {"bufferView": 1, "componentType": 5123},
+                    "values": {"bufferView": 2}}}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 4},
+                    {"buffer": 0, "byteOffset": 40, "byteLength": 24}],
+    "buffers": [{"byteLength": len(data),
+                 "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}]}).encode())
+
 # OBJ + MTL in one input (fuzz/targets/obj.cpp).
 cube = read("tests/data/obj/cube.obj").decode().replace("mtllib cube.mtl", "mtllib m.mtl")
 put("obj", "cube.obj", cube + "\n#MTL\n" + read("tests/data/obj/cube.mtl").decode())

@@ -339,6 +339,45 @@ TEST(ModelLoading, OrthographicCameraFieldsAreCheckedByName) {
     }
 }
 
+// A triangle whose third vertex a sparse accessor moves from (0, 1, 0) to (0, 2, 0.5), and the
+// same triangle written only as substitutions over zeros (no bufferView).
+TEST(ModelLoading, SparseAccessorsMoveTheVerticesTheyName) {
+    test::GltfBuilder b;
+    b.triangle();
+    int indices = b.view(std::vector<uint8_t>{2});
+    int values = b.view(std::vector<float>{0, 2, 0.5f});
+    b.doc["accessors"][0]["sparse"] = {{"count", 1},
+                                       {"indices", {{"bufferView", indices}, {"componentType", 5121}}},
+                                       {"values", {{"bufferView", values}}}};
+    fs::path p = scratch("sparse") / "moved.gltf";
+    test::write_file(p, b.gltf());
+    Model m = load_ok(p);
+    ASSERT_EQ(m.objects.size(), 1u);
+    const Mesh& mesh = mesh_of(m.objects[0]);
+    ASSERT_EQ(mesh.positions.size(), 3u);
+    expect_vec3(mesh.positions[0], dvec3(0, 0, 0), 0);
+    expect_vec3(mesh.positions[1], dvec3(1, 0, 0), 0);
+    expect_vec3(mesh.positions[2], dvec3(0, 2, 0.5), 0);
+
+    test::GltfBuilder z;
+    z.triangle();
+    int zi = z.view(std::vector<uint16_t>{1, 2});
+    int zv = z.view(std::vector<float>{3, 0, 0, 0, 3, 0});
+    z.doc["accessors"][0].erase("bufferView");
+    z.doc["accessors"][0]["sparse"] = {{"count", 2},
+                                       {"indices", {{"bufferView", zi}, {"componentType", 5123}}},
+                                       {"values", {{"bufferView", zv}}}};
+    fs::path q = scratch("sparse") / "zeros.gltf";
+    test::write_file(q, z.gltf());
+    Model n = load_ok(q);
+    ASSERT_EQ(n.objects.size(), 1u);
+    const Mesh& nm = mesh_of(n.objects[0]);
+    ASSERT_EQ(nm.positions.size(), 3u);
+    expect_vec3(nm.positions[0], dvec3(0, 0, 0), 0);
+    expect_vec3(nm.positions[1], dvec3(3, 0, 0), 0);
+    expect_vec3(nm.positions[2], dvec3(0, 3, 0), 0);
+}
+
 TEST(ModelLoading, MaterialFactorsMapToThePhongCoefficients) {
     test::GltfBuilder b;
     b.triangle();

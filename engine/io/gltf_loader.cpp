@@ -276,8 +276,9 @@ int type_components(int type) {
 }
 
 // A checked window onto an accessor's elements: element i starts at data + i * stride and holds
-// `components` values of `component_type`, all inside the buffer. data == nullptr would be an
-// accessor without a bufferView (all zeros); view() refuses those, so data is always set.
+// `components` values of `component_type`, all inside the buffer. A sparse accessor is read once
+// into `dense` (count x components values, normalization applied), which get() and index() then
+// read instead. data == nullptr and no dense: all zeros (never made by view()).
 struct AccessorView {
     const unsigned char* data = nullptr;
     size_t count = 0;
@@ -285,8 +286,10 @@ struct AccessorView {
     int component_type = 0;
     int components = 0;
     bool normalized = false;
+    std::shared_ptr<const std::vector<double>> dense;
 
     double get(size_t i, int c) const {
+        if (dense) return (*dense)[i * size_t(components) + size_t(c)];
         if (!data) return 0.0;
         const unsigned char* p = data + i * stride + size_t(c) * size_t(component_bytes(component_type));
         auto load = [p](auto v) {
@@ -316,6 +319,7 @@ struct AccessorView {
         return 0.0;
     }
     uint32_t index(size_t i) const {
+        if (dense) return uint32_t((*dense)[i * size_t(components)]);
         if (!data) return 0;
         const unsigned char* p = data + i * stride;
         switch (component_type) {
@@ -381,6 +385,48 @@ private:
 
     // --- accessors ---------------------------------------------------------------------------
 
+    // The bytes of `count` elements of `element` bytes from `byte_offset` into bufferView `view`,
+    // all inside the view and its buffer; `stride` receives the step (the view's byteStride, or
+    // the element size when it has none or `packed`, as sparse parts are). `name` is the accessor
+    // (or sparse part) for messages.
+    const unsigned char* window(int view_index, uint64_t byte_offset, uint64_t count, uint64_t element, bool packed,
+                                const std::string& name, uint64_t& stride) const {
+        if (view_index < 0 || size_t(view_index) >= g_.bufferViews.size()) {
+            fail(name + ": bufferView " + std::to_string(view_index) + " does not exist (the file has " +
+                 std::to_string(g_.bufferViews.size()) + ")");
+        }
+        const std::string view_name = idx("bufferViews", size_t(view_index));
+        const tinygltf::BufferView& bv = g_.bufferViews[size_t(view_index)];
+        if (bv.buffer < 0 || size_t(bv.buffer) >= g_.buffers.size()) {
+            fail(view_name + ": buffer " + std::to_string(bv.buffer) + " does not exist (the file has " +
+                 std::to_string(g_.buffers.size()) + ")");
+        }
+        const tinygltf::Buffer& buffer = g_.buffers[size_t(bv.buffer)];
+        const uint64_t buffer_size = buffer.data.size();
+        // Sizes come from JSON numbers: compare without overflowing (each is < 2^64, sums of two
+        // are checked against a bound first).
+        if (uint64_t(bv.byteOffset) > buffer_size || uint64_t(bv.byteLength) > buffer_size - bv.byteOffset) {
+            fail(view_name + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
+                 std::to_string(bv.byteLength) + " is past the end of " + idx("buffers", size_t(bv.buffer)) +
+                 " (" + std::to_string(buffer_size) + " bytes)");
+        }
+        stride = bv.byteStride == 0 || packed ? element : uint64_t(bv.byteStride);
+        if (stride < element || stride > 252) {
+            fail(view_name + ": byteStride " + std::to_string(bv.byteStride) + " must be 0 or in [" +
+                 std::to_string(element) + ", 252] for " + name);
+        }
+        // The last element ends at byteOffset + (count - 1) * stride + element; count and stride
+        // are bounded above, so this cannot overflow.
+        uint64_t end = uint64_t(count - 1) * stride + element;
+        if (byte_offset > bv.byteLength || end > uint64_t(bv.byteLength) - byte_offset) {
+            fail(name + ": reads past the end of its bufferView: byteOffset " + std::to_string(byte_offset) +
+                 " + " + std::to_string(count) + " elements at stride " + std::to_string(stride) + " need " +
+                 std::to_string(byte_offset + end) + " bytes, but " + view_name + " has " +
+                 std::to_string(bv.byteLength));
+        }
+        return buffer.data.data() + bv.byteOffset + byte_offset;
+    }
+
     AccessorView view(int index, const std::string& what, const AccessorRule& rule) const {
         if (index < 0 || size_t(index) >= g_.accessors.size()) {
             fail(what + ": accessor " + std::to_string(index) + " does not exist (the file has " +
@@ -388,7 +434,6 @@ private:
         }
         const tinygltf::Accessor& a = g_.accessors[size_t(index)];
         const std::string name = what + " (" + idx("accessors", size_t(index)) + ")";
-        if (a.sparse.isSparse) fail(name + ": sparse accessors are not supported");
 
         int components = type_components(a.type);
         if (std::find(rule.types.begin(), rule.types.end(), a.type) == rule.types.end() || components == 0) {
@@ -416,49 +461,82 @@ private:
         v.normalized = a.normalized;
         const uint64_t element = uint64_t(components) * uint64_t(component_bytes(a.componentType));
         // Without a bufferView the spec makes every element zero unless a sparse part overrides
-        // them, and glint reads no sparse accessors: all zeros draws nothing, and would let a
-        // 400-byte file claim 16 million vertices of work (found by fuzzing: 16 s under ASan).
-        if (a.bufferView < 0) {
-            fail(name + ": has no bufferView, so its " + std::to_string(a.count) +
-                 " elements would all be zero (glint reads no sparse accessors)");
+        // them. Plain zeros draw nothing, and would let a 400-byte file claim 16 million vertices
+        // of work (found by fuzzing: 16 s under ASan), so only a sparse accessor may omit it.
+        if (a.bufferView < 0 && !a.sparse.isSparse) {
+            fail(name + ": has no bufferView and no sparse part, so its " + std::to_string(a.count) +
+                 " elements would all be zero");
         }
-
-        if (size_t(a.bufferView) >= g_.bufferViews.size()) {
-            fail(name + ": bufferView " + std::to_string(a.bufferView) + " does not exist (the file has " +
-                 std::to_string(g_.bufferViews.size()) + ")");
+        if (a.bufferView >= 0) {
+            uint64_t stride = 0;
+            v.data = window(a.bufferView, a.byteOffset, a.count, element, false, name, stride);
+            v.stride = size_t(stride);
         }
-        const std::string view_name = idx("bufferViews", size_t(a.bufferView));
-        const tinygltf::BufferView& bv = g_.bufferViews[size_t(a.bufferView)];
-        if (bv.buffer < 0 || size_t(bv.buffer) >= g_.buffers.size()) {
-            fail(view_name + ": buffer " + std::to_string(bv.buffer) + " does not exist (the file has " +
-                 std::to_string(g_.buffers.size()) + ")");
-        }
-        const tinygltf::Buffer& buffer = g_.buffers[size_t(bv.buffer)];
-        const uint64_t buffer_size = buffer.data.size();
-        // Sizes come from JSON numbers: compare without overflowing (each is < 2^64, sums of two
-        // are checked against a bound first).
-        if (uint64_t(bv.byteOffset) > buffer_size || uint64_t(bv.byteLength) > buffer_size - bv.byteOffset) {
-            fail(view_name + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
-                 std::to_string(bv.byteLength) + " is past the end of " + idx("buffers", size_t(bv.buffer)) +
-                 " (" + std::to_string(buffer_size) + " bytes)");
-        }
-        uint64_t stride = bv.byteStride == 0 ? element : uint64_t(bv.byteStride);
-        if (stride < element || stride > 252) {
-            fail(view_name + ": byteStride " + std::to_string(bv.byteStride) + " must be 0 or in [" +
-                 std::to_string(element) + ", 252] for " + name);
-        }
-        // The last element ends at byteOffset + (count - 1) * stride + element; count and stride
-        // are bounded above, so this cannot overflow.
-        uint64_t end = uint64_t(a.count - 1) * stride + element;
-        if (uint64_t(a.byteOffset) > bv.byteLength || end > uint64_t(bv.byteLength) - a.byteOffset) {
-            fail(name + ": reads past the end of its bufferView: byteOffset " + std::to_string(a.byteOffset) +
-                 " + " + std::to_string(a.count) + " elements at stride " + std::to_string(stride) + " need " +
-                 std::to_string(uint64_t(a.byteOffset) + end) + " bytes, but " + view_name + " has " +
-                 std::to_string(bv.byteLength));
-        }
-        v.data = buffer.data.data() + bv.byteOffset + a.byteOffset;
-        v.stride = size_t(stride);
+        if (a.sparse.isSparse) v.dense = sparse_values(a, v, index);
         return v;
+    }
+
+    // The accessor's elements with its sparse substitutions applied (docs/scene-format.md,
+    // "Model files": sparse accessors). `base` is its bufferView's window, or all zeros.
+    std::shared_ptr<const std::vector<double>> sparse_values(const tinygltf::Accessor& a, const AccessorView& base,
+                                                             int index) const {
+        const std::string p = idx("accessors", size_t(index)) + ".sparse";
+        const auto& sp = a.sparse;
+        if (sp.count < 1 || size_t(sp.count) > a.count) {
+            fail(p + ".count: must be in [1, " + std::to_string(a.count) + "] (the accessor's count), got " +
+                 std::to_string(sp.count));
+        }
+        // Work must need bytes in the file: zeros that no substitution backs are cheap to claim,
+        // so an accessor without a bufferView may hold at most max(65536, 16 x sparse.count)
+        // elements (each substitution costs at least 2 bytes of the file).
+        const uint64_t zero_limit = std::max<uint64_t>(65536, 16 * uint64_t(sp.count));
+        if (a.bufferView < 0 && a.count > zero_limit) {
+            fail(idx("accessors", size_t(index)) + ".count: " + std::to_string(a.count) +
+                 " elements without a bufferView, but only " + std::to_string(sp.count) +
+                 " substituted: at most " + std::to_string(zero_limit) + " (max(65536, 16 x sparse.count))");
+        }
+        const int ict = sp.indices.componentType;
+        if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+            fail(p + ".indices.componentType: must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, got " +
+                 std::to_string(ict));
+        }
+        if (sp.indices.byteOffset < 0) fail(p + ".indices.byteOffset: must be >= 0");
+        if (sp.values.byteOffset < 0) fail(p + ".values.byteOffset: must be >= 0");
+        uint64_t stride = 0;
+        AccessorView indices;
+        indices.count = size_t(sp.count);
+        indices.component_type = ict;
+        indices.components = 1;
+        indices.data = window(sp.indices.bufferView, uint64_t(sp.indices.byteOffset), indices.count,
+                              uint64_t(component_bytes(ict)), true, p + ".indices", stride);
+        indices.stride = size_t(stride);
+        AccessorView values = base;
+        values.count = size_t(sp.count);
+        values.data = window(sp.values.bufferView, uint64_t(sp.values.byteOffset), values.count,
+                             uint64_t(base.components) * uint64_t(component_bytes(base.component_type)), true,
+                             p + ".values", stride);
+        values.stride = size_t(stride);
+
+        const size_t n = base.count, k = size_t(base.components);
+        auto dense = std::make_shared<std::vector<double>>(n * k, 0.0);
+        if (base.data) {
+            for (size_t i = 0; i < n; ++i)
+                for (size_t c = 0; c < k; ++c) (*dense)[i * k + c] = base.get(i, int(c));
+        }
+        for (size_t s = 0; s < indices.count; ++s) {
+            uint32_t target = indices.index(s);
+            if (target >= n) {
+                fail(p + ".indices: index " + std::to_string(s) + " is " + std::to_string(target) +
+                     ", past the accessor's count " + std::to_string(n));
+            }
+            if (s > 0 && target <= indices.index(s - 1)) {
+                fail(p + ".indices: must be strictly ascending; index " + std::to_string(s) + " is " +
+                     std::to_string(target) + " after " + std::to_string(indices.index(s - 1)));
+            }
+            for (size_t c = 0; c < k; ++c) (*dense)[size_t(target) * k + c] = values.get(s, int(c));
+        }
+        return dense;
     }
 
     // --- meshes ------------------------------------------------------------------------------

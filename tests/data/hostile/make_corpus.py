@@ -243,10 +243,50 @@ gl("accessor_component_bad.gltf",
 gl("accessor_count_string.gltf",
    with_("accessors", [{"bufferView": 0, "componentType": 5126, "count": "3", "type": "VEC3"}]),
    "accessors[0].count: expected a non-negative integer")
-gl("accessor_sparse.gltf",
-   with_("accessors", [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-                        "sparse": {"count": 1, "indices": {"bufferView": 0, "componentType": 5125},
-                                   "values": {"bufferView": 0}}}]), "sparse")
+
+
+# Sparse accessors: TRI's positions, then a bufferView 1 of substitution indices (`index_bytes`)
+# and a bufferView 2 of values (`value_bytes`). The contract: indices strictly ascending and below
+# the accessor's count, an unsigned index type, every byte inside its view; an accessor without a
+# bufferView holds at most max(65536, 16 x sparse.count) elements.
+def sparse_gltf(sparse, index_bytes=struct.pack("<B", 1), value_bytes=struct.pack("<3f", 0, 2, 0), **accessor):
+    data = TRI + index_bytes + b"\0" * (-len(index_bytes) % 4) + value_bytes
+    values_at = len(TRI) + len(index_bytes) + (-len(index_bytes) % 4)
+    acc = {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "sparse": sparse}
+    acc.update(accessor)
+    acc = {k: v for k, v in acc.items() if v is not None}
+    return gltf(accessors=[acc],
+                bufferViews=[{"buffer": 0, "byteLength": len(TRI)},
+                             {"buffer": 0, "byteOffset": len(TRI), "byteLength": len(index_bytes)},
+                             {"buffer": 0, "byteOffset": values_at, "byteLength": len(value_bytes)}],
+                buffers=[{"byteLength": len(data), "uri": b64(data)}])
+
+
+def sparse_part(count=1, index_type=5121, index_view=1, value_view=2, index_offset=0):
+    return {"count": count, "indices": {"bufferView": index_view, "componentType": index_type, "byteOffset": index_offset},
+            "values": {"bufferView": value_view}}
+
+
+gl("accessor_sparse_not_ascending.gltf",
+   sparse_gltf(sparse_part(2), struct.pack("<2B", 2, 1), struct.pack("<6f", 0, 2, 0, 2, 0, 0)),
+   "accessors[0].sparse.indices: must be strictly ascending")
+gl("accessor_sparse_repeated_index.gltf",
+   sparse_gltf(sparse_part(2), struct.pack("<2B", 1, 1), struct.pack("<6f", 0, 2, 0, 2, 0, 0)),
+   "accessors[0].sparse.indices: must be strictly ascending")
+gl("accessor_sparse_index_past_count.gltf", sparse_gltf(sparse_part(1), struct.pack("<B", 3)),
+   "accessors[0].sparse.indices: index 0 is 3, past the accessor's count 3")
+gl("accessor_sparse_index_float.gltf", sparse_gltf(sparse_part(1, index_type=5126), struct.pack("<f", 1)),
+   "accessors[0].sparse.indices.componentType")
+gl("accessor_sparse_count_over.gltf", sparse_gltf(sparse_part(4)), "accessors[0].sparse.count")
+gl("accessor_sparse_indices_past_view.gltf", sparse_gltf(sparse_part(2, index_type=5125)),
+   "accessors[0].sparse.indices: reads past the end of its bufferView")
+gl("accessor_sparse_values_past_view.gltf", sparse_gltf(sparse_part(1), value_bytes=struct.pack("<2f", 0, 2)),
+   "accessors[0].sparse.values: reads past the end of its bufferView")
+gl("accessor_sparse_view_missing.gltf", sparse_gltf(sparse_part(1, value_view=9)),
+   "accessors[0].sparse.values: bufferView 9 does not exist")
+# The fuzz finding's shape again, now with a sparse part: 16 million zeros backed by one substitution.
+gl("accessor_sparse_no_view_huge.gltf", sparse_gltf(sparse_part(1), bufferView=None, count=15999999),
+   "accessors[0].count: 15999999 elements without a bufferView")
 # No bufferView: 16 million zeros claimed by a 400-byte file (a fuzz finding).
 gl("accessor_no_buffer_view.gltf",
    with_("accessors", [{"componentType": 5126, "count": 15999999, "type": "VEC3"}]), "has no bufferView")

@@ -221,5 +221,17 @@ TEST_F(ModelCli, BadCameraFlagsExitTwoNamingTheFlag) {
     }
 }
 
+TEST_F(ModelCli, WarnsOnceNamingTheExtensionsItDoesNotApply) {
+    const fs::path clearcoat = "/usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf";
+    if (!fs::exists(clearcoat)) GTEST_SKIP() << clearcoat << " is not installed (assimp-testmodels)";
+    fs::path out = dir / "clearcoat.png";
+    CliRun r = run_cli("render " + clearcoat.string() + " -o " + out.string() + " --size 32x32");
+    EXPECT_EQ(r.code, 0) << r.out;
+    const std::string line = "glint: " + clearcoat.string() + ": warning: extensions not applied: KHR_materials_clearcoat\n";
+    size_t at = r.out.find(line);
+    EXPECT_NE(at, std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("KHR_materials_clearcoat", at + line.size()), std::string::npos) << "once: " << r.out;
+}
+
 } // namespace
 } // namespace glint

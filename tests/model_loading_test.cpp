@@ -378,6 +378,33 @@ TEST(ModelLoading, SparseAccessorsMoveTheVerticesTheyName) {
     expect_vec3(nm.positions[2], dvec3(0, 3, 0), 0);
 }
 
+// ClearCoat-glTF uses KHR_materials_clearcoat, which glint does not apply: one warning names it.
+TEST(ModelLoading, ExtensionsItDoesNotApplyAreNamedInOneWarning) {
+    fs::path clearcoat = "/usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf";
+    if (!fs::exists(clearcoat)) GTEST_SKIP() << clearcoat << " is not installed (assimp-testmodels)";
+    Model m = load_ok(clearcoat);
+    int named = 0;
+    for (const std::string& w : m.warnings) named += Contains(w, "extensions not applied: KHR_materials_clearcoat") ? 1 : 0;
+    EXPECT_EQ(named, 1);
+
+    // One used on an object but missing from extensionsUsed is named too, and marked; applied
+    // ones (KHR_materials_emissive_strength) are not named.
+    test::GltfBuilder b;
+    b.triangle();
+    b.doc["extensionsUsed"] = {"KHR_materials_emissive_strength", "EXT_meshopt_compression"};
+    b.doc["materials"] = {{{"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2}}},
+                                           {"KHR_materials_sheen", nlohmann::json::object()}}}}};
+    b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+    fs::path p = scratch("extensions") / "e.gltf";
+    test::write_file(p, b.gltf());
+    Model e = load_ok(p);
+    std::string all;
+    for (const std::string& w : e.warnings) all += w + "\n";
+    EXPECT_TRUE(Contains(all, "extensions not applied: EXT_meshopt_compression, KHR_materials_sheen (not listed in "
+                              "extensionsUsed)\n"));
+    EXPECT_FALSE(Contains(all, "emissive_strength"));
+}
+
 TEST(ModelLoading, MaterialFactorsMapToThePhongCoefficients) {
     test::GltfBuilder b;
     b.triangle();

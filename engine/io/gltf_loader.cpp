@@ -174,20 +174,63 @@ std::string glb_json(const std::string& bytes) {
     return bytes.substr(20, size_t(json_length));
 }
 
-// Extensions whose absence from glint would make a file render wrongly when required: a required
-// extension not listed here is an error (the glTF spec requires refusing such files).
-bool supported_required_extension(const std::string& name) {
+// The extensions glint applies: the one list (docs/scene-format.md, "Model files", names what
+// each one does). A file that uses any other gets a warning naming it.
+const std::set<std::string>& applied_extensions() {
     static const std::set<std::string> names = {
         "KHR_lights_punctual", "KHR_materials_specular", "KHR_materials_emissive_strength",
         "KHR_mesh_quantization",
-        // Texture extensions change nothing when textures are ignored.
-        "KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
     };
-    return names.count(name) > 0;
+    return names;
+}
+
+// A required extension that is neither applied nor listed here is an error (the glTF spec
+// requires refusing such files). These change nothing while glint ignores textures.
+bool supported_required_extension(const std::string& name) {
+    static const std::set<std::string> harmless = {"KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp"};
+    return applied_extensions().count(name) > 0 || harmless.count(name) > 0;
+}
+
+// Every extension name the document uses: its extensionsUsed, and the keys of every
+// "extensions" object anywhere (extras are the application's own and are not searched).
+void collect_extensions(const json_io::Json& j, std::set<std::string>& found) {
+    if (j.is_array()) {
+        for (const auto& item : j) collect_extensions(item, found);
+        return;
+    }
+    if (!j.is_object()) return;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (it.key() == "extras") continue;
+        if (it.key() == "extensions" && it->is_object())
+            for (auto e = it->begin(); e != it->end(); ++e) found.insert(e.key());
+        collect_extensions(*it, found);
+    }
+}
+
+// The warning for the extensions the file uses that glint does not apply (empty: none), with
+// those found on objects but missing from extensionsUsed marked so.
+std::string unapplied_extensions_warning(const json_io::Json& doc) {
+    std::set<std::string> used, found;
+    if (auto it = doc.find("extensionsUsed"); it != doc.end() && it->is_array())
+        for (const auto& e : *it)
+            if (e.is_string()) used.insert(e.get<std::string>());
+    collect_extensions(doc, found);
+    used.insert(found.begin(), found.end());
+    std::string list;
+    for (const std::string& name : used) {
+        if (applied_extensions().count(name)) continue;
+        list += (list.empty() ? "" : ", ") + name;
+        if (!found.count(name)) continue;
+        if (auto it = doc.find("extensionsUsed"); it == doc.end() || !it->is_array() ||
+                                                  std::find(it->begin(), it->end(), name) == it->end())
+            list += " (not listed in extensionsUsed)";
+    }
+    return list.empty() ? "" : "extensions not applied: " + list;
 }
 
 // Checks what tinygltf would take on trust and returns the buffer files it may open.
-FileGate check_document(const std::string& json_text, const fs::path& folder) {
+// `warning` receives the unapplied-extensions warning (empty when there is none).
+FileGate check_document(const std::string& json_text, const fs::path& folder, std::string& warning) {
     json_io::Json doc;
     try {
         doc = json_io::parse_json(json_text, 64);
@@ -213,6 +256,8 @@ FileGate check_document(const std::string& json_text, const fs::path& folder) {
             }
         }
     }
+
+    warning = unapplied_extensions_warning(doc);
 
     FileGate gate;
     for (const char* array : {"buffers", "images"}) {
@@ -1133,7 +1178,8 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
         fs::path folder = fs::canonical(path.parent_path().empty() ? fs::path(".") : path.parent_path(), ec);
         if (ec) return input_error(name + ": cannot resolve the model's folder: " + ec.message());
 
-        FileGate gate = check_document(binary ? glb_json(*bytes) : *bytes, folder);
+        std::string extension_warning;
+        FileGate gate = check_document(binary ? glb_json(*bytes) : *bytes, folder, extension_warning);
         gate.bytes_read = bytes->size();
 
         tinygltf::TinyGLTF loader;
@@ -1151,6 +1197,7 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
                                one_line(err.empty() ? "(no reason given)" : err));
         }
         Model model = Loader(gltf, options, path.generic_string()).run();
+        if (!extension_warning.empty()) model.warnings.push_back(extension_warning);
         // tinygltf's warnings, except its notes about image files, which it may not open (the
         // texture warning above covers them).
         std::istringstream lines(warn);

@@ -405,6 +405,21 @@ TEST(ModelLoading, ExtensionsItDoesNotApplyAreNamedInOneWarning) {
     EXPECT_FALSE(Contains(all, "emissive_strength"));
 }
 
+// A scene placing one model file twice passes its warnings on once, naming the model file.
+TEST(ModelLoading, SceneFilePassesAPlacedModelsWarningsOnOnce) {
+    test::GltfBuilder b;
+    b.triangle();
+    b.doc["extensionsUsed"] = {"KHR_materials_sheen"};
+    fs::path dir = scratch("scene-warnings");
+    test::write_file(dir / "m.gltf", b.gltf());
+    test::write_file(dir / "s.json", R"({"objects": [{"mesh": "m.gltf"}, {"mesh": "m.gltf", "translate": [2, 0, 0]}]})");
+    std::vector<std::string> warnings;
+    Result<Scene> s = load_scene_file(dir / "s.json", LoadOptions{}, &warnings);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0], "m.gltf: extensions not applied: KHR_materials_sheen");
+}
+
 TEST(ModelLoading, MaterialFactorsMapToThePhongCoefficients) {
     test::GltfBuilder b;
     b.triangle();

@@ -243,6 +243,7 @@ Result<Scene> load_scene_with_flags(const std::string& path, const Args& args, b
             return load_model(resolved, o);
         };
         std::error_code ec;
+        load.warnings = &warnings;
         scene = parse_scene(*text, "<stdin>", std::filesystem::current_path(ec), load);
         if (sha256) *sha256 = sha256_hex(text->data(), text->size());
     } else {

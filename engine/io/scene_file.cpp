@@ -20,7 +20,9 @@ Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptio
             return input_error(path.string() + ": unknown file type " +
                                (path.has_extension() ? path.extension().string() : "(no extension)") +
                                " (expected .json, .gltf, .glb, .obj)");
-        return load_scene(path, options);
+        LoadOptions with_warnings = options;
+        with_warnings.warnings = warnings;
+        return load_scene(path, with_warnings);
     }
     auto model = load_model(path, model_camera_options(options.camera));
     if (!model) return model.error();

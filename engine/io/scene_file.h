@@ -17,7 +17,8 @@ namespace glint {
 
 bool is_model_file(const std::filesystem::path& path);
 
-// `warnings` (may be null) receives what a model file used that glint ignores (textures, ...).
+// `warnings` (may be null) receives what a model file used that glint ignores (textures, unapplied
+// extensions, ...): the file's own, or, for a scene, each placed model file's once, prefixed with its path.
 // No default for `options`: a call without them is the public overload (the same load).
 Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptions& options,
                               std::vector<std::string>* warnings = nullptr);

@@ -21,6 +21,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace glint {
@@ -84,6 +85,7 @@ struct Context {
     bool camera_auto = false;       // the file's "camera" is "auto"
     bool cli_camera_used = false;   // --camera INDEX|NAME went to the first placed model
     std::map<std::string, LoadedModel> models; // by resolved path + camera choice
+    std::set<std::string> warned;              // model files whose warnings were passed on
 };
 
 dvec3 nonzero_vec3(ObjectReader& r, std::string_view key, std::string_view why) {
@@ -420,6 +422,9 @@ LoadedModel& load_mesh_model(const Json& j, const std::string& path, const Model
     if (it != ctx.models.end()) return it->second;
     Result<Model> model = ctx.options.model_loader(resolved, path, options);
     if (!model) throw PassedError{model.error(), path};
+    if (ctx.options.warnings && ctx.warned.insert(resolved.generic_string()).second) {
+        for (const std::string& w : model->warnings) ctx.options.warnings->push_back(j.get<std::string>() + ": " + w);
+    }
     return ctx.models.emplace(key, LoadedModel{std::move(model).value(), 0, false}).first->second;
 }
 
@@ -901,7 +906,7 @@ Scene parse_document(const Json& doc, Context& ctx) {
 
 Result<Scene> parse_scene(const std::string& text, const std::string& name,
                           const std::filesystem::path& base_dir, const LoadOptions& options) {
-    Context ctx{options, scene_defaults(options.compat), base_dir, {}, 0, false, {}, false, false, false, {}};
+    Context ctx{options, scene_defaults(options.compat), base_dir, {}, 0, false, {}, false, false, false, {}, {}};
     try {
         Scene scene = parse_document(json_io::parse_json(text, max_nesting), ctx);
         scene.source = name;

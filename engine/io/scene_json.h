@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace glint {
 
@@ -30,6 +31,9 @@ struct LoadOptions {
     // The command line's camera choice and overrides; they win over the file's camera. An index
     // or name picks that glTF camera of a model file, or of the first model a scene places.
     CameraRequest camera;
+    // Unset: placed model files' warnings (ignored textures, unapplied extensions, ...) are
+    // dropped. Set: each model file's warnings are appended once per file, as "<model>: <warning>".
+    std::vector<std::string>* warnings = nullptr;
 };
 
 // Parses and validates. Every error names the file, the JSON path (e.g. `lights[2].cutoff_deg`)

@@ -178,20 +178,63 @@ std::string glb_json(const std::string& bytes) {
     return bytes.substr(20, size_t(json_length));
 }
 
-// Extensions whose absence from glint would make a file render wrongly when required: a required
-// extension not listed here is an error (the glTF spec requires refusing such files).
-bool supported_required_extension(const std::string& name) {
+// The extensions glint applies: the one list (docs/scene-format.md, "Model files", names what
+// each one does). A file that uses any other gets a warning naming it.
+const std::set<std::string>& applied_extensions() {
     static const std::set<std::string> names = {
         "KHR_lights_punctual", "KHR_materials_specular", "KHR_materials_emissive_strength",
         "KHR_mesh_quantization",
-        // Texture extensions change nothing when textures are ignored.
-        "KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
     };
-    return names.count(name) > 0;
+    return names;
+}
+
+// A required extension that is neither applied nor listed here is an error (the glTF spec
+// requires refusing such files). These change nothing while glint ignores textures.
+bool supported_required_extension(const std::string& name) {
+    static const std::set<std::string> harmless = {"KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp"};
+    return applied_extensions().count(name) > 0 || harmless.count(name) > 0;
+}
+
+// Every extension name the document uses: its extensionsUsed, and the keys of every
+// "extensions" object anywhere (extras are the application's own and are not searched).
+void collect_extensions(const json_io::Json& j, std::set<std::string>& found) {
+    if (j.is_array()) {
+        for (const auto& item : j) collect_extensions(item, found);
+        return;
+    }
+    if (!j.is_object()) return;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (it.key() == "extras") continue;
+        if (it.key() == "extensions" && it->is_object())
+            for (auto e = it->begin(); e != it->end(); ++e) found.insert(e.key());
+        collect_extensions(*it, found);
+    }
+}
+
+// The warning for the extensions the file uses that glint does not apply (empty: none), with
+// those found on objects but missing from extensionsUsed marked so.
+std::string unapplied_extensions_warning(const json_io::Json& doc) {
+    std::set<std::string> used, found;
+    if (auto it = doc.find("extensionsUsed"); it != doc.end() && it->is_array())
+        for (const auto& e : *it)
+            if (e.is_string()) used.insert(e.get<std::string>());
+    collect_extensions(doc, found);
+    used.insert(found.begin(), found.end());
+    std::string list;
+    for (const std::string& name : used) {
+        if (applied_extensions().count(name)) continue;
+        list += (list.empty() ? "" : ", ") + name;
+        if (!found.count(name)) continue;
+        if (auto it = doc.find("extensionsUsed"); it == doc.end() || !it->is_array() ||
+                                                  std::find(it->begin(), it->end(), name) == it->end())
+            list += " (not listed in extensionsUsed)";
+    }
+    return list.empty() ? "" : "extensions not applied: " + list;
 }
 
 // Checks what tinygltf would take on trust and returns the buffer files it may open.
-FileGate check_document(const std::string& json_text, const fs::path& folder) {
+// `warning` receives the unapplied-extensions warning (empty when there is none).
+FileGate check_document(const std::string& json_text, const fs::path& folder, std::string& warning) {
     json_io::Json doc;
     try {
         doc = json_io::parse_json(json_text, 64);
@@ -217,6 +260,8 @@ FileGate check_document(const std::string& json_text, const fs::path& folder) {
             }
         }
     }
+
+    warning = unapplied_extensions_warning(doc);
 
     FileGate gate;
     for (const char* array : {"buffers", "images"}) {
@@ -280,8 +325,9 @@ int type_components(int type) {
 }
 
 // A checked window onto an accessor's elements: element i starts at data + i * stride and holds
-// `components` values of `component_type`, all inside the buffer. data == nullptr would be an
-// accessor without a bufferView (all zeros); view() refuses those, so data is always set.
+// `components` values of `component_type`, all inside the buffer. A sparse accessor is read once
+// into `dense` (count x components values, normalization applied), which get() and index() then
+// read instead. data == nullptr and no dense: all zeros (never made by view()).
 struct AccessorView {
     const unsigned char* data = nullptr;
     size_t count = 0;
@@ -289,8 +335,10 @@ struct AccessorView {
     int component_type = 0;
     int components = 0;
     bool normalized = false;
+    std::shared_ptr<const std::vector<double>> dense;
 
     double get(size_t i, int c) const {
+        if (dense) return (*dense)[i * size_t(components) + size_t(c)];
         if (!data) return 0.0;
         const unsigned char* p = data + i * stride + size_t(c) * size_t(component_bytes(component_type));
         auto load = [p](auto v) {
@@ -320,6 +368,7 @@ struct AccessorView {
         return 0.0;
     }
     uint32_t index(size_t i) const {
+        if (dense) return uint32_t((*dense)[i * size_t(components)]);
         if (!data) return 0;
         const unsigned char* p = data + i * stride;
         switch (component_type) {
@@ -385,6 +434,48 @@ private:
 
     // --- accessors ---------------------------------------------------------------------------
 
+    // The bytes of `count` elements of `element` bytes from `byte_offset` into bufferView `view`,
+    // all inside the view and its buffer; `stride` receives the step (the view's byteStride, or
+    // the element size when it has none or `packed`, as sparse parts are). `name` is the accessor
+    // (or sparse part) for messages.
+    const unsigned char* window(int view_index, uint64_t byte_offset, uint64_t count, uint64_t element, bool packed,
+                                const std::string& name, uint64_t& stride) const {
+        if (view_index < 0 || size_t(view_index) >= g_.bufferViews.size()) {
+            fail(name + ": bufferView " + std::to_string(view_index) + " does not exist (the file has " +
+                 std::to_string(g_.bufferViews.size()) + ")");
+        }
+        const std::string view_name = idx("bufferViews", size_t(view_index));
+        const tinygltf::BufferView& bv = g_.bufferViews[size_t(view_index)];
+        if (bv.buffer < 0 || size_t(bv.buffer) >= g_.buffers.size()) {
+            fail(view_name + ": buffer " + std::to_string(bv.buffer) + " does not exist (the file has " +
+                 std::to_string(g_.buffers.size()) + ")");
+        }
+        const tinygltf::Buffer& buffer = g_.buffers[size_t(bv.buffer)];
+        const uint64_t buffer_size = buffer.data.size();
+        // Sizes come from JSON numbers: compare without overflowing (each is < 2^64, sums of two
+        // are checked against a bound first).
+        if (uint64_t(bv.byteOffset) > buffer_size || uint64_t(bv.byteLength) > buffer_size - bv.byteOffset) {
+            fail(view_name + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
+                 std::to_string(bv.byteLength) + " is past the end of " + idx("buffers", size_t(bv.buffer)) +
+                 " (" + std::to_string(buffer_size) + " bytes)");
+        }
+        stride = bv.byteStride == 0 || packed ? element : uint64_t(bv.byteStride);
+        if (stride < element || stride > 252) {
+            fail(view_name + ": byteStride " + std::to_string(bv.byteStride) + " must be 0 or in [" +
+                 std::to_string(element) + ", 252] for " + name);
+        }
+        // The last element ends at byteOffset + (count - 1) * stride + element; count and stride
+        // are bounded above, so this cannot overflow.
+        uint64_t end = uint64_t(count - 1) * stride + element;
+        if (byte_offset > bv.byteLength || end > uint64_t(bv.byteLength) - byte_offset) {
+            fail(name + ": reads past the end of its bufferView: byteOffset " + std::to_string(byte_offset) +
+                 " + " + std::to_string(count) + " elements at stride " + std::to_string(stride) + " need " +
+                 std::to_string(byte_offset + end) + " bytes, but " + view_name + " has " +
+                 std::to_string(bv.byteLength));
+        }
+        return buffer.data.data() + bv.byteOffset + byte_offset;
+    }
+
     AccessorView view(int index, const std::string& what, const AccessorRule& rule) const {
         if (index < 0 || size_t(index) >= g_.accessors.size()) {
             fail(what + ": accessor " + std::to_string(index) + " does not exist (the file has " +
@@ -392,7 +483,6 @@ private:
         }
         const tinygltf::Accessor& a = g_.accessors[size_t(index)];
         const std::string name = what + " (" + idx("accessors", size_t(index)) + ")";
-        if (a.sparse.isSparse) fail(name + ": sparse accessors are not supported");
 
         int components = type_components(a.type);
         if (std::find(rule.types.begin(), rule.types.end(), a.type) == rule.types.end() || components == 0) {
@@ -420,49 +510,82 @@ private:
         v.normalized = a.normalized;
         const uint64_t element = uint64_t(components) * uint64_t(component_bytes(a.componentType));
         // Without a bufferView the spec makes every element zero unless a sparse part overrides
-        // them, and glint reads no sparse accessors: all zeros draws nothing, and would let a
-        // 400-byte file claim 16 million vertices of work (found by fuzzing: 16 s under ASan).
-        if (a.bufferView < 0) {
-            fail(name + ": has no bufferView, so its " + std::to_string(a.count) +
-                 " elements would all be zero (glint reads no sparse accessors)");
+        // them. Plain zeros draw nothing, and would let a 400-byte file claim 16 million vertices
+        // of work (found by fuzzing: 16 s under ASan), so only a sparse accessor may omit it.
+        if (a.bufferView < 0 && !a.sparse.isSparse) {
+            fail(name + ": has no bufferView and no sparse part, so its " + std::to_string(a.count) +
+                 " elements would all be zero");
         }
-
-        if (size_t(a.bufferView) >= g_.bufferViews.size()) {
-            fail(name + ": bufferView " + std::to_string(a.bufferView) + " does not exist (the file has " +
-                 std::to_string(g_.bufferViews.size()) + ")");
+        if (a.bufferView >= 0) {
+            uint64_t stride = 0;
+            v.data = window(a.bufferView, a.byteOffset, a.count, element, false, name, stride);
+            v.stride = size_t(stride);
         }
-        const std::string view_name = idx("bufferViews", size_t(a.bufferView));
-        const tinygltf::BufferView& bv = g_.bufferViews[size_t(a.bufferView)];
-        if (bv.buffer < 0 || size_t(bv.buffer) >= g_.buffers.size()) {
-            fail(view_name + ": buffer " + std::to_string(bv.buffer) + " does not exist (the file has " +
-                 std::to_string(g_.buffers.size()) + ")");
-        }
-        const tinygltf::Buffer& buffer = g_.buffers[size_t(bv.buffer)];
-        const uint64_t buffer_size = buffer.data.size();
-        // Sizes come from JSON numbers: compare without overflowing (each is < 2^64, sums of two
-        // are checked against a bound first).
-        if (uint64_t(bv.byteOffset) > buffer_size || uint64_t(bv.byteLength) > buffer_size - bv.byteOffset) {
-            fail(view_name + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
-                 std::to_string(bv.byteLength) + " is past the end of " + idx("buffers", size_t(bv.buffer)) +
-                 " (" + std::to_string(buffer_size) + " bytes)");
-        }
-        uint64_t stride = bv.byteStride == 0 ? element : uint64_t(bv.byteStride);
-        if (stride < element || stride > 252) {
-            fail(view_name + ": byteStride " + std::to_string(bv.byteStride) + " must be 0 or in [" +
-                 std::to_string(element) + ", 252] for " + name);
-        }
-        // The last element ends at byteOffset + (count - 1) * stride + element; count and stride
-        // are bounded above, so this cannot overflow.
-        uint64_t end = uint64_t(a.count - 1) * stride + element;
-        if (uint64_t(a.byteOffset) > bv.byteLength || end > uint64_t(bv.byteLength) - a.byteOffset) {
-            fail(name + ": reads past the end of its bufferView: byteOffset " + std::to_string(a.byteOffset) +
-                 " + " + std::to_string(a.count) + " elements at stride " + std::to_string(stride) + " need " +
-                 std::to_string(uint64_t(a.byteOffset) + end) + " bytes, but " + view_name + " has " +
-                 std::to_string(bv.byteLength));
-        }
-        v.data = buffer.data.data() + bv.byteOffset + a.byteOffset;
-        v.stride = size_t(stride);
+        if (a.sparse.isSparse) v.dense = sparse_values(a, v, index);
         return v;
+    }
+
+    // The accessor's elements with its sparse substitutions applied (docs/scene-format.md,
+    // "Model files": sparse accessors). `base` is its bufferView's window, or all zeros.
+    std::shared_ptr<const std::vector<double>> sparse_values(const tinygltf::Accessor& a, const AccessorView& base,
+                                                             int index) const {
+        const std::string p = idx("accessors", size_t(index)) + ".sparse";
+        const auto& sp = a.sparse;
+        if (sp.count < 1 || size_t(sp.count) > a.count) {
+            fail(p + ".count: must be in [1, " + std::to_string(a.count) + "] (the accessor's count), got " +
+                 std::to_string(sp.count));
+        }
+        // Work must need bytes in the file: zeros that no substitution backs are cheap to claim,
+        // so an accessor without a bufferView may hold at most max(65536, 16 x sparse.count)
+        // elements (each substitution costs at least 2 bytes of the file).
+        const uint64_t zero_limit = std::max<uint64_t>(65536, 16 * uint64_t(sp.count));
+        if (a.bufferView < 0 && a.count > zero_limit) {
+            fail(idx("accessors", size_t(index)) + ".count: " + std::to_string(a.count) +
+                 " elements without a bufferView, but only " + std::to_string(sp.count) +
+                 " substituted: at most " + std::to_string(zero_limit) + " (max(65536, 16 x sparse.count))");
+        }
+        const int ict = sp.indices.componentType;
+        if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+            fail(p + ".indices.componentType: must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, got " +
+                 std::to_string(ict));
+        }
+        if (sp.indices.byteOffset < 0) fail(p + ".indices.byteOffset: must be >= 0");
+        if (sp.values.byteOffset < 0) fail(p + ".values.byteOffset: must be >= 0");
+        uint64_t stride = 0;
+        AccessorView indices;
+        indices.count = size_t(sp.count);
+        indices.component_type = ict;
+        indices.components = 1;
+        indices.data = window(sp.indices.bufferView, uint64_t(sp.indices.byteOffset), indices.count,
+                              uint64_t(component_bytes(ict)), true, p + ".indices", stride);
+        indices.stride = size_t(stride);
+        AccessorView values = base;
+        values.count = size_t(sp.count);
+        values.data = window(sp.values.bufferView, uint64_t(sp.values.byteOffset), values.count,
+                             uint64_t(base.components) * uint64_t(component_bytes(base.component_type)), true,
+                             p + ".values", stride);
+        values.stride = size_t(stride);
+
+        const size_t n = base.count, k = size_t(base.components);
+        auto dense = std::make_shared<std::vector<double>>(n * k, 0.0);
+        if (base.data) {
+            for (size_t i = 0; i < n; ++i)
+                for (size_t c = 0; c < k; ++c) (*dense)[i * k + c] = base.get(i, int(c));
+        }
+        for (size_t s = 0; s < indices.count; ++s) {
+            uint32_t target = indices.index(s);
+            if (target >= n) {
+                fail(p + ".indices: index " + std::to_string(s) + " is " + std::to_string(target) +
+                     ", past the accessor's count " + std::to_string(n));
+            }
+            if (s > 0 && target <= indices.index(s - 1)) {
+                fail(p + ".indices: must be strictly ascending; index " + std::to_string(s) + " is " +
+                     std::to_string(target) + " after " + std::to_string(indices.index(s - 1)));
+            }
+            for (size_t c = 0; c < k; ++c) (*dense)[size_t(target) * k + c] = values.get(s, int(c));
+        }
+        return dense;
     }
 
     // --- meshes ------------------------------------------------------------------------------
@@ -963,36 +1086,53 @@ private:
                      (names.empty() ? " (the file has none)" : " (the file has " + names + ")"));
             }
         }
-        if (wanted >= 0 && g_.cameras[size_t(wanted)].type != "perspective") {
-            fail(idx("cameras", size_t(wanted)) + ": type \"" + g_.cameras[size_t(wanted)].type +
-                 "\" is not supported; only perspective cameras");
-        }
-
-        bool skipped_ortho = false;
         for (const CameraPlacement& c : cameras_) {
-            const tinygltf::Camera& cam = g_.cameras[size_t(c.camera)];
-            if (wanted >= 0 ? c.camera != wanted : cam.type != "perspective") {
-                skipped_ortho |= wanted < 0;
-                continue;
-            }
-            model_.camera = camera(cam, idx("cameras", size_t(c.camera)), c.world);
+            if (wanted >= 0 && c.camera != wanted) continue;
+            model_.camera = camera(g_.cameras[size_t(c.camera)], idx("cameras", size_t(c.camera)), c.world);
             break;
         }
         if (asked && !model_.camera) fail(idx("cameras", size_t(wanted)) + ": no node of the scene places this camera");
-        if (skipped_ortho) model_.warnings.push_back("orthographic cameras are not supported and were skipped");
     }
 
+    // A perspective or orthographic camera placed by `world`. The file's aspectRatio (perspective)
+    // and xmag (orthographic) give way to the image's aspect, which the scene decides: glint keeps
+    // the vertical extent (yfov, ymag) and does not stretch the image.
     Camera camera(const tinygltf::Camera& cam, const std::string& path, const dmat4& world) const {
-        if (cam.type != "perspective") fail(path + ": type \"" + cam.type + "\" is not supported; only perspective");
-        const auto& p = cam.perspective;
-        if (!std::isfinite(p.yfov) || p.yfov <= 0 || p.yfov >= pi) {
-            fail(path + ".perspective.yfov: must be in (0, pi), got " + num(p.yfov));
+        const bool ortho = cam.type == "orthographic";
+        if (!ortho && cam.type != "perspective") {
+            fail(path + ".type: must be \"perspective\" or \"orthographic\", got \"" + cam.type + "\"");
         }
-        if (!std::isfinite(p.znear) || p.znear <= 0) fail(path + ".perspective.znear: must be > 0, got " + num(p.znear));
-        if (!std::isfinite(p.zfar) || (p.zfar != 0 && p.zfar <= p.znear)) {
-            fail(path + ".perspective.zfar: must be > znear (or absent), got " + num(p.zfar));
-        }
+        double znear, zfar;
         Camera c;
+        if (ortho) {
+            const auto& o = cam.orthographic;
+            if (!std::isfinite(o.xmag) || o.xmag == 0 || std::fabs(o.xmag) > model_io::max_coordinate)
+                fail(path + ".orthographic.xmag: must be finite and not 0, got " + num(o.xmag));
+            if (!std::isfinite(o.ymag) || o.ymag == 0 || std::fabs(o.ymag) > model_io::max_coordinate)
+                fail(path + ".orthographic.ymag: must be finite and not 0, got " + num(o.ymag));
+            if (!std::isfinite(o.znear) || o.znear < 0) fail(path + ".orthographic.znear: must be >= 0, got " + num(o.znear));
+            if (!std::isfinite(o.zfar) || o.zfar <= o.znear || o.zfar > 1e15)
+                fail(path + ".orthographic.zfar: must be finite and > znear (" + num(o.znear) + "), got " + num(o.zfar));
+            c.projection = Projection::orthographic;
+            // The spec asks for non-zero magnifications; a negative one would mirror the image,
+            // which no viewer does on purpose: glint takes the size.
+            c.ymag = std::fabs(o.ymag);
+            c.xmag = 0;
+            znear = o.znear;
+            zfar = o.zfar;
+        } else {
+            const auto& p = cam.perspective;
+            if (!std::isfinite(p.yfov) || p.yfov <= 0 || p.yfov >= pi) {
+                fail(path + ".perspective.yfov: must be in (0, pi), got " + num(p.yfov));
+            }
+            if (!std::isfinite(p.znear) || p.znear <= 0) fail(path + ".perspective.znear: must be > 0, got " + num(p.znear));
+            if (!std::isfinite(p.zfar) || (p.zfar != 0 && p.zfar <= p.znear)) {
+                fail(path + ".perspective.zfar: must be > znear (or absent), got " + num(p.zfar));
+            }
+            c.fov_y_deg = p.yfov * 180.0 / pi;
+            znear = p.znear;
+            zfar = p.zfar;
+        }
         c.eye = dvec3(world * glm::dvec4(0, 0, 0, 1));
         dvec3 forward = glm::dmat3(world) * dvec3(0, 0, -1);
         dvec3 up = glm::dmat3(world) * dvec3(0, 1, 0);
@@ -1004,10 +1144,9 @@ private:
         double distance = std::max(glm::length(center - c.eye), 1.0);
         c.target = c.eye + forward * distance;
         c.up = glm::normalize(up);
-        c.fov_y_deg = p.yfov * 180.0 / pi;
-        c.near_plane = p.znear;
-        if (p.zfar > 0) {
-            c.far_plane = p.zfar;
+        c.near_plane = znear;
+        if (zfar > 0) {
+            c.far_plane = zfar;
         } else {
             // Infinite projection: far enough to hold the whole model.
             double reach = glm::length(center - c.eye) + 0.5 * glm::length(model_.bounds_max - model_.bounds_min);
@@ -1043,7 +1182,8 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
         fs::path folder = fs::canonical(path.parent_path().empty() ? fs::path(".") : path.parent_path(), ec);
         if (ec) return input_error(name + ": cannot resolve the model's folder: " + ec.message());
 
-        FileGate gate = check_document(binary ? glb_json(*bytes) : *bytes, folder);
+        std::string extension_warning;
+        FileGate gate = check_document(binary ? glb_json(*bytes) : *bytes, folder, extension_warning);
         gate.bytes_read = bytes->size();
 
         tinygltf::TinyGLTF loader;
@@ -1061,6 +1201,7 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
                                one_line(err.empty() ? "(no reason given)" : err));
         }
         Model model = Loader(gltf, options, path.generic_string()).run();
+        if (!extension_warning.empty()) model.warnings.push_back(extension_warning);
         // tinygltf's warnings, except its notes about image files, which it may not open (the
         // texture warning above covers them).
         std::istringstream lines(warn);

@@ -20,12 +20,14 @@ Result<Scene> load_scene_file(const std::filesystem::path& path, const LoadOptio
             return input_error(path.string() + ": unknown file type " +
                                (path.has_extension() ? path.extension().string() : "(no extension)") +
                                " (expected .json, .gltf, .glb, .obj)");
-        return load_scene(path, options);
+        LoadOptions with_warnings = options;
+        with_warnings.warnings = warnings;
+        return load_scene(path, with_warnings);
     }
-    auto model = load_model(path);
+    auto model = load_model(path, model_camera_options(options.camera));
     if (!model) return model.error();
     if (warnings) warnings->insert(warnings->end(), model->warnings.begin(), model->warnings.end());
-    auto scene = scene_from_model(*model, path);
+    auto scene = scene_from_model(*model, path, options.camera);
     if (!scene) return scene;
     // A model file has no render section to keep: the compat mode's render defaults apply.
     SceneDefaults d = scene_defaults(options.compat);

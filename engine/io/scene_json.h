@@ -1,6 +1,7 @@
 // Scene files (JSON). The format is documented in docs/scene-format.md.
 #pragma once
 
+#include "io/camera_request.h"
 #include "io/model.h"
 
 #include <glint/result.h>
@@ -10,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace glint {
 
@@ -26,6 +28,12 @@ struct LoadOptions {
     // Unset: parse_scene treats a `mesh` object as an input error (it cannot load model files);
     // load_scene uses load_model.
     ModelLoader model_loader;
+    // The command line's camera choice and overrides; they win over the file's camera. An index
+    // or name picks that glTF camera of a model file, or of the first model a scene places.
+    CameraRequest camera;
+    // Unset: placed model files' warnings (ignored textures, unapplied extensions, ...) are
+    // dropped. Set: each model file's warnings are appended once per file, as "<model>: <warning>".
+    std::vector<std::string>* warnings = nullptr;
 };
 
 // Parses and validates. Every error names the file, the JSON path (e.g. `lights[2].cutoff_deg`)

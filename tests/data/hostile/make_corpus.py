@@ -71,6 +71,17 @@ put(S + "shading_unknown.json", scene(render={"shading": "toon"}), RENDER, 2, "r
 put(S + "area_samples_huge.json", scene(render={"area_samples": 4097}), RENDER, 2, "render.area_samples")
 put(S + "fov_180.json", scene(camera={"fov_y_deg": 180}), RENDER, 2, "camera.fov_y_deg")
 put(S + "eye_is_target.json", scene(camera={"eye": [0, 0, 0], "target": [0, 0, 0]}), RENDER, 2, "camera")
+put(S + "camera_ortho_with_fov.json", scene(camera={"projection": "orthographic", "fov_y_deg": 30}), RENDER, 2,
+    "camera.fov_y_deg")
+put(S + "camera_ortho_height_and_ymag.json",
+    scene(camera={"projection": "orthographic", "height": 2, "ymag": 1}), RENDER, 2, "camera.ymag")
+put(S + "camera_ortho_height_zero.json", scene(camera={"projection": "orthographic", "height": 0}), RENDER, 2,
+    "camera.height")
+put(S + "camera_ortho_near_negative.json", scene(camera={"projection": "orthographic", "near": -1}), RENDER, 2,
+    "camera.near")
+put(S + "camera_height_perspective.json", scene(camera={"height": 2}), RENDER, 2, "camera.height")
+put(S + "camera_projection_unknown.json", scene(camera={"projection": "fisheye"}), RENDER, 2, "camera.projection")
+put(S + "camera_string_not_auto.json", scene(camera="front"), RENDER, 2, "camera: expected a camera object or \"auto\"")
 put(S + "coordinate_huge.json", scene(camera={"eye": [1e300, 0, 0]}), RENDER, 2, "camera.eye[0]")
 put(S + "kd_negative.json", scene(materials={"m": {"kd": -1}}), RENDER, 2, "materials.m.kd")
 put(S + "shininess_huge.json", scene(materials={"m": {"shininess": 1e5}}), RENDER, 2, "materials.m.shininess")
@@ -235,10 +246,50 @@ gl("accessor_component_bad.gltf",
 gl("accessor_count_string.gltf",
    with_("accessors", [{"bufferView": 0, "componentType": 5126, "count": "3", "type": "VEC3"}]),
    "accessors[0].count: expected a non-negative integer")
-gl("accessor_sparse.gltf",
-   with_("accessors", [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-                        "sparse": {"count": 1, "indices": {"bufferView": 0, "componentType": 5125},
-                                   "values": {"bufferView": 0}}}]), "sparse")
+
+
+# Sparse accessors: TRI's positions, then a bufferView 1 of substitution indices (`index_bytes`)
+# and a bufferView 2 of values (`value_bytes`). The contract: indices strictly ascending and below
+# the accessor's count, an unsigned index type, every byte inside its view; an accessor without a
+# bufferView holds at most max(65536, 16 x sparse.count) elements.
+def sparse_gltf(sparse, index_bytes=struct.pack("<B", 1), value_bytes=struct.pack("<3f", 0, 2, 0), **accessor):
+    data = TRI + index_bytes + b"\0" * (-len(index_bytes) % 4) + value_bytes
+    values_at = len(TRI) + len(index_bytes) + (-len(index_bytes) % 4)
+    acc = {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "sparse": sparse}
+    acc.update(accessor)
+    acc = {k: v for k, v in acc.items() if v is not None}
+    return gltf(accessors=[acc],
+                bufferViews=[{"buffer": 0, "byteLength": len(TRI)},
+                             {"buffer": 0, "byteOffset": len(TRI), "byteLength": len(index_bytes)},
+                             {"buffer": 0, "byteOffset": values_at, "byteLength": len(value_bytes)}],
+                buffers=[{"byteLength": len(data), "uri": b64(data)}])
+
+
+def sparse_part(count=1, index_type=5121, index_view=1, value_view=2, index_offset=0):
+    return {"count": count, "indices": {"bufferView": index_view, "componentType": index_type, "byteOffset": index_offset},
+            "values": {"bufferView": value_view}}
+
+
+gl("accessor_sparse_not_ascending.gltf",
+   sparse_gltf(sparse_part(2), struct.pack("<2B", 2, 1), struct.pack("<6f", 0, 2, 0, 2, 0, 0)),
+   "accessors[0].sparse.indices: must be strictly ascending")
+gl("accessor_sparse_repeated_index.gltf",
+   sparse_gltf(sparse_part(2), struct.pack("<2B", 1, 1), struct.pack("<6f", 0, 2, 0, 2, 0, 0)),
+   "accessors[0].sparse.indices: must be strictly ascending")
+gl("accessor_sparse_index_past_count.gltf", sparse_gltf(sparse_part(1), struct.pack("<B", 3)),
+   "accessors[0].sparse.indices: index 0 is 3, past the accessor's count 3")
+gl("accessor_sparse_index_float.gltf", sparse_gltf(sparse_part(1, index_type=5126), struct.pack("<f", 1)),
+   "accessors[0].sparse.indices.componentType")
+gl("accessor_sparse_count_over.gltf", sparse_gltf(sparse_part(4)), "accessors[0].sparse.count")
+gl("accessor_sparse_indices_past_view.gltf", sparse_gltf(sparse_part(2, index_type=5125)),
+   "accessors[0].sparse.indices: reads past the end of its bufferView")
+gl("accessor_sparse_values_past_view.gltf", sparse_gltf(sparse_part(1), value_bytes=struct.pack("<2f", 0, 2)),
+   "accessors[0].sparse.values: reads past the end of its bufferView")
+gl("accessor_sparse_view_missing.gltf", sparse_gltf(sparse_part(1, value_view=9)),
+   "accessors[0].sparse.values: bufferView 9 does not exist")
+# The fuzz finding's shape again, now with a sparse part: 16 million zeros backed by one substitution.
+gl("accessor_sparse_no_view_huge.gltf", sparse_gltf(sparse_part(1), bufferView=None, count=15999999),
+   "accessors[0].count: 15999999 elements without a bufferView")
 # No bufferView: 16 million zeros claimed by a 400-byte file (a fuzz finding).
 gl("accessor_no_buffer_view.gltf",
    with_("accessors", [{"componentType": 5126, "count": 15999999, "type": "VEC3"}]), "has no bufferView")
@@ -279,6 +330,14 @@ gl("material_index_missing.gltf", with_("meshes", [{"primitives": [{"attributes"
    "material")
 gl("name_number.gltf", with_("nodes", [{"mesh": 0, "name": 42}]), "nodes[0].name: expected a string")
 gl("camera_not_object.gltf", gltf(cameras=[1]), "cameras[0]: expected an object")
+gl("camera_ortho_ymag_zero.gltf",
+   gltf(cameras=[{"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 0, "znear": 0, "zfar": 10}}],
+        nodes=[{"mesh": 0}, {"camera": 0, "translation": [0, 0, 5]}], scenes=[{"nodes": [0, 1]}]),
+   "cameras[0].orthographic.ymag")
+gl("camera_ortho_zfar_before_znear.gltf",
+   gltf(cameras=[{"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 1, "znear": 5, "zfar": 1}}],
+        nodes=[{"mesh": 0}, {"camera": 0, "translation": [0, 0, 5]}], scenes=[{"nodes": [0, 1]}]),
+   "cameras[0].orthographic.zfar")
 gl("camera_yfov_string.gltf", gltf(cameras=[{"type": "perspective", "perspective": {"yfov": "wide", "znear": 0.1}}]),
    "cameras[0].perspective.yfov")
 gl("nan_position.gltf",

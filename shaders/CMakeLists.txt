@@ -10,4 +10,5 @@ glint_add_shaders(TARGET glint_shaders
     ${CMAKE_CURRENT_SOURCE_DIR}/glint_shared.h
     ${CMAKE_CURRENT_SOURCE_DIR}/lighting.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/shade_scene.glsl
-    ${CMAKE_CURRENT_SOURCE_DIR}/mesh_vertex.glsl)
+    ${CMAKE_CURRENT_SOURCE_DIR}/mesh_vertex.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/surface_color.glsl)

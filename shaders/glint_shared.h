@@ -49,6 +49,22 @@ struct GlintMaterial {
     vec4 ke;        // rgb emission; a = shininess n
 };
 
+// A material's surface inputs (glTF textures, alpha mask, sidedness), read only by the variants
+// with GLINT_SC_SURFACE = 1. The textures themselves are bound per draw (set GLINT_SET_TEXTURES;
+// draws are split by material), a white texel for a material without one.
+struct GlintSurface {
+    vec4 base_u;     // base-colour texture: u' = dot(xyz, (u, v, 1)) (KHR_texture_transform's row 0)
+    vec4 base_v;     // v' = dot(xyz, (u, v, 1)); base_v.w = texcoord set (0 or 1); base_u.w unused
+    vec4 emissive_u; // the same for the emissive texture
+    vec4 emissive_v;
+    vec4 flags;      // x = alpha factor, y = alpha cutoff (< 0: no mask), z = GLINT_SIDES_*; w unused
+};
+
+// GlintSurface.flags.z: how a material treats back faces.
+GLINT_CONST float GLINT_SIDES_SCENE = 0.0;      // as the scene says (drawn; flipped when two-sided)
+GLINT_CONST float GLINT_SIDES_CULL = 1.0;       // glTF doubleSided = false: back faces discarded
+GLINT_CONST float GLINT_SIDES_TWO_SIDED = 2.0;  // glTF doubleSided = true: drawn, normal flipped
+
 // Per-frame constants (push constants, 128 bytes at most on every device).
 struct GlintFrame {
     mat4 view_proj;     // world -> clip
@@ -75,12 +91,20 @@ GLINT_CONST uint GLINT_SC_LIGHT_CAPACITY = 9u;    // the uniform buffer's array 
 GLINT_CONST uint GLINT_SC_RANGE_MASK = 10u;       // bit i: light i has a range window (i < 32)
 GLINT_CONST uint GLINT_SC_SMOOTH_MASK = 11u;      // bit i: light i is a smooth (KHR) spot (i < 32)
 GLINT_CONST uint GLINT_SC_TINTED = 12u;           // 1: vertex colours tint ka and kd (0: all white)
+// 1: the scene's materials have textures, alpha masks or their own sides (glTF); 0: none of
+// that code runs (the texture and surface bindings are still declared, and bound to defaults).
+GLINT_CONST uint GLINT_SC_SURFACE = 13u;
 GLINT_CONST uint GLINT_SC_MASKED_LIGHTS = 32u;    // lights past this index are classified at run time
 
 // Descriptor bindings (set 0).
 GLINT_CONST uint GLINT_BINDING_LIGHTS = 0u;
 GLINT_CONST uint GLINT_BINDING_MATERIALS = 1u;
 GLINT_CONST uint GLINT_BINDING_LIGHTS_UNIFORM = 2u; // the same lights as a uniform buffer, when they fit
+GLINT_CONST uint GLINT_BINDING_SURFACES = 3u;       // GlintSurface per material
+// Set 1: the textures of the material a draw draws (combined image samplers).
+GLINT_CONST uint GLINT_SET_TEXTURES = 1u;
+GLINT_CONST uint GLINT_BINDING_BASE_TEXTURE = 0u;
+GLINT_CONST uint GLINT_BINDING_EMISSIVE_TEXTURE = 1u;
 
 #ifdef __cplusplus
 #undef GLINT_CONST

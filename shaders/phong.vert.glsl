@@ -15,11 +15,17 @@ layout(location = 3) flat out vec4 out_ka;
 layout(location = 4) flat out vec4 out_kd;
 layout(location = 5) flat out vec4 out_ks;
 layout(location = 6) flat out vec4 out_ke;
+layout(location = 7) flat out vec4 out_flags; // SURFACE variants: GlintSurface.flags
+layout(location = 8) out vec4 out_uv;         // SURFACE variants: transformed, base xy, emissive zw
 
 void main() {
     out_position = in_position;
     out_normal = in_normal;
     if (TINTED) out_tint = in_tint;
+    if (SURFACE) {
+        out_flags = glint_surfaces[in_material].flags;
+        out_uv = glint_surface_uvs(in_material, in_uv);
+    }
     GlintMaterial m = glint_materials[in_material];
     out_ka = m.ka;
     out_kd = m.kd;

@@ -30,12 +30,16 @@ layout(constant_id = GLINT_SC_LIGHT_CAPACITY) const uint LIGHT_CAPACITY = 1u;
 layout(constant_id = GLINT_SC_RANGE_MASK) const uint RANGE_MASK = 0u;
 layout(constant_id = GLINT_SC_SMOOTH_MASK) const uint SMOOTH_MASK = 0u;
 layout(constant_id = GLINT_SC_TINTED) const bool TINTED = true;
+layout(constant_id = GLINT_SC_SURFACE) const bool SURFACE = false;
 
 layout(set = 0, binding = GLINT_BINDING_LIGHTS, std430) readonly buffer Lights { GlintLight glint_lights[]; };
 layout(set = 0, binding = GLINT_BINDING_LIGHTS_UNIFORM, std140) uniform LightsUniform {
     GlintLight glint_uniform_lights[LIGHT_CAPACITY];
 };
 layout(set = 0, binding = GLINT_BINDING_MATERIALS, std430) readonly buffer Materials { GlintMaterial glint_materials[]; };
+layout(set = 0, binding = GLINT_BINDING_SURFACES, std430) readonly buffer Surfaces { GlintSurface glint_surfaces[]; };
+layout(set = GLINT_SET_TEXTURES, binding = GLINT_BINDING_BASE_TEXTURE) uniform sampler2D glint_base_texture;
+layout(set = GLINT_SET_TEXTURES, binding = GLINT_BINDING_EMISSIVE_TEXTURE) uniform sampler2D glint_emissive_texture;
 layout(push_constant, std430) uniform Frame { GlintFrame frame; };
 
 const uint GLINT_LIGHT_COUNT = DIRECTIONAL_COUNT + POINT_COUNT + SPOT_COUNT;
@@ -90,6 +94,74 @@ vec3 glint_vertex_color(vec3 c) {
 vec3 glint_safe_normalize(vec3 n, vec3 fallback) {
     float l = length(n);
     return l > 1e-20 ? n / l : fallback;
+}
+
+// ---- Surface inputs (SURFACE variants only) --------------------------------------------------
+// The vertex stage reads the material's GlintSurface and hands the fragment stage its two
+// transformed texture coordinates and its flags: KHR_texture_transform is affine, so transforming
+// per vertex and interpolating equals transforming the interpolated coordinate. (A fragment-stage
+// read would not do: on llvmpipe a storage-buffer load gives 0 in a quad's helper lanes, so the
+// texture coordinate derivatives, and with them the mip level, would be wrong along every edge.)
+vec2 glint_surface_uv(vec4 row_u, vec4 row_v, vec4 uv) {
+    vec2 st = row_v.w > 0.5 ? uv.zw : uv.xy;
+    return vec2(dot(row_u.xyz, vec3(st, 1.0)), dot(row_v.xyz, vec3(st, 1.0)));
+}
+
+// Vertex stage: xy = the base-colour texture's coordinate, zw = the emissive texture's.
+vec4 glint_surface_uvs(uint material, vec4 uv) {
+    GlintSurface s = glint_surfaces[material];
+    return vec4(glint_surface_uv(s.base_u, s.base_v, uv), glint_surface_uv(s.emissive_u, s.emissive_v, uv));
+}
+
+// Fragment stage: the material's textures sampled at the fragment: the texels that multiply ka
+// and kd (base) and ke (emissive), and the alpha a mask compares with the cutoff. Both textures
+// are always sampled (a white texel is bound when a material has none), so the implicit-LOD
+// lookups stay in uniform control flow; a draw draws one material, so its textures are the draw's
+// bindings. `flags` is GlintSurface.flags.
+struct GlintSurfaceSample {
+    vec4 base;     // rgb multiplies ka and kd; a = alpha factor x texel alpha
+    vec3 emissive; // multiplies ke
+    float cutoff;  // < 0: no mask
+    float sides;   // GLINT_SIDES_*
+};
+
+GlintSurfaceSample glint_surface_sample(vec4 uvs, vec4 flags) {
+    GlintSurfaceSample r;
+    r.base = texture(glint_base_texture, uvs.xy);
+    r.emissive = texture(glint_emissive_texture, uvs.zw).rgb;
+    r.base.a *= flags.x;
+    r.cutoff = flags.y;
+    r.sides = flags.z;
+    return r;
+}
+
+// Whether a fragment is dropped: under the alpha cutoff (MASK), or a back face of a material that
+// culls them (glTF doubleSided = false; render.two_sided overrides).
+bool glint_surface_discards(GlintSurfaceSample s, bool front_facing) {
+    if (s.base.a < s.cutoff) return true;
+    return !TWO_SIDED && !front_facing && s.sides == GLINT_SIDES_CULL;
+}
+
+// The vertex-lit modes (flat, Gouraud) of SURFACE variants light the material in two parts, since
+// the texel is known only per fragment. The model is linear in the material, so with `lit` (ka
+// and kd terms: no specular, no emission) and `spec` (specular only), lit * texel + spec +
+// ke * emissive texel is the lecture's model with ka and kd multiplied by the texel (GL's
+// modulate with a separate specular colour); surface_color.glsl puts them together.
+GlintMaterial glint_lit_part(GlintMaterial m) {
+    m.ks = vec4(0.0);
+    m.ke.rgb = vec3(0.0);
+    return m;
+}
+GlintMaterial glint_spec_part(GlintMaterial m) {
+    m.ka = vec4(0.0);
+    m.kd = vec4(0.0);
+    m.ke.rgb = vec3(0.0);
+    return m;
+}
+
+// Whether a back face is lit with the flipped normal: the scene's two_sided, or the material's.
+bool glint_surface_two_sided(float sides) {
+    return TWO_SIDED || sides == GLINT_SIDES_TWO_SIDED;
 }
 
 #endif

@@ -23,7 +23,8 @@ include(GoogleTest)
 set(GLINT_BROWSER_TESTS "HtmlReportBrowser.*")
 set(GLINT_BROWSER_LAVAPIPE_TESTS "CheckReportBrowser.*")
 set(GLINT_LAVAPIPE_SUITES AutoQualityPerObject BenchmarkCli CheckCli CiRecipes Cli ConcaveFace
-    DeterminismEnv ErrorModel FailureModes GoldenHelper GoldenSuite LectureScenes/AutoQuality LightTiles
+    DeterminismEnv ErrorModel FailureModes GltfTextureGolden GltfTextureGpu GoldenHelper GoldenSuite
+    LectureScenes/AutoQuality LightTiles
     LightingGpu MixedShading ModelCli MotionCli MotionLecture OutputSafety ProvenanceCli Render
     RenderOutputs ResourceBudget Table/HostileCorpus VulkanContext)
 list(TRANSFORM GLINT_LAVAPIPE_SUITES APPEND ".*")

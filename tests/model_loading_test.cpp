@@ -325,18 +325,34 @@ TEST(ModelLoading, MaterialFactorsMapToThePhongCoefficients) {
     expect_vec3(mat.ke, dvec3(0.1, 0.2, 0.3));
 }
 
-TEST(ModelLoading, TexturesAreIgnoredWithOneWarning) {
+TEST(ModelLoading, UnappliedTexturesWarnOnceAndAreNeverRead) {
+    // A normal map has no input in the lecture's model: one warning, and its (missing) image is
+    // never read. The base-colour texture is applied (tests/gltf_texture_test.cpp).
     test::GltfBuilder b;
     b.triangle();
     b.doc["images"] = {{{"uri", "missing.png"}}, {{"uri", "other.png"}}};
     b.doc["textures"] = {{{"source", 0}}, {{"source", 1}}};
-    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}, {"normalTexture", {{"index", 1}}}}};
+    b.doc["materials"] = {{{"normalTexture", {{"index", 1}}}, {"occlusionTexture", {{"index", 0}}}}};
     b.doc["meshes"][0]["primitives"][0]["material"] = 0;
     fs::path p = scratch("textures") / "t.gltf";
     test::write_file(p, b.gltf());
     Model m = load_ok(p);
     ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_TRUE(Contains(m.warnings[0], "textures are ignored"));
+    EXPECT_TRUE(Contains(m.warnings[0], "normal, occlusion")) << m.warnings[0];
+    EXPECT_TRUE(m.images.empty());
+}
+
+TEST(ModelLoading, AMissingImageThatAMaterialUsesIsAnErrorNamingIt) {
+    test::GltfBuilder b;
+    b.triangle();
+    b.doc["images"] = {{{"uri", "other.png"}}, {{"uri", "missing.png"}}};
+    b.doc["textures"] = {{{"source", 1}}};
+    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+    fs::path p = scratch("missing-image") / "t.gltf";
+    test::write_file(p, b.gltf());
+    std::string e = error_of(p);
+    EXPECT_TRUE(Contains(e, p.string() + ": images[1]: cannot open \"missing.png\"")) << e;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -5,9 +5,12 @@
 // Layers of defence for file access, since a model file is untrusted:
 // 1. before tinygltf runs, every buffers[i].uri and images[i].uri is checked lexically
 //    (model_io::uri_problem), so a bad URI gets a message that names the field;
-// 2. tinygltf's file system callbacks are ours: they open only the buffer files that passed (1),
-//    resolved with symbolic links inside the model's folder, each at most max_file_bytes. Image
-//    files are never read (textures are ignored), and nothing is ever written.
+// 2. tinygltf's file system callbacks are ours: they open only the buffer and image files that
+//    passed (1), resolved with symbolic links inside the model's folder, each at most
+//    max_file_bytes, and nothing is ever written;
+// 3. image bytes are kept undecoded by our image callback; only the images that a material's
+//    baseColorTexture or emissiveTexture uses are decoded, by io/texture_decode (PNG, JPEG), after
+//    the size in the header has passed the texture limits.
 //
 // Structure: a Loader holds the tinygltf model and the output; one method per glTF section.
 // Failures throw GltfError and become an input Error naming the file at load_gltf's boundary.
@@ -17,6 +20,7 @@
 #include "io/gltf_schema.h"
 #include "io/json_reader.h"
 #include "io/scene_defaults.h"
+#include "io/texture_decode.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -98,9 +102,12 @@ bool is_data_uri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
 // ---------------------------------------------------------------------------------------------
 // File access for tinygltf
 
-// What tinygltf may open: exactly the buffer files that passed the URI check, by canonical path.
+// What tinygltf may open: exactly the buffer and image files that passed the URI check, by
+// canonical path. An image file that cannot be opened is not an error until a material uses it:
+// `image_problems` keeps the reason for the message.
 struct FileGate {
     std::set<std::string> allowed;
+    std::map<size_t, std::string> image_problems;
     uint64_t bytes_read = 0;
 };
 
@@ -118,7 +125,7 @@ bool gate_read_file(std::vector<unsigned char>* out, std::string* err, const std
     std::error_code ec;
     fs::path real = fs::canonical(fs::path(path), ec);
     if (ec || gate->allowed.count(real.string()) == 0) {
-        if (err) *err += "refused to open " + path + ": not a buffer file inside the model's folder\n";
+        if (err) *err += "refused to open " + path + ": not a buffer or image file inside the model's folder\n";
         return false;
     }
     Result<std::string> bytes = model_io::read_file(real, path);
@@ -140,10 +147,13 @@ bool gate_write_file(std::string* err, const std::string&, const std::vector<uns
     return false;
 }
 
-// Textures are out of scope: image bytes are dropped without decoding (and stb_image never sees
-// untrusted data).
-bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                  void*) {
+// Keeps an image's bytes undecoded (tinygltf's own loader would run stb_image on any size): the
+// Loader decodes the images materials use, with limits. Images inside a bufferView are not copied
+// here: tinygltf 2.7 hands them over without checking the view against its buffer, so the Loader
+// reads them from the checked view itself.
+bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+    if (image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
     return true;
 }
 
@@ -180,8 +190,9 @@ bool supported_required_extension(const std::string& name) {
     static const std::set<std::string> names = {
         "KHR_lights_punctual", "KHR_materials_specular", "KHR_materials_emissive_strength",
         "KHR_mesh_quantization",
-        // Texture extensions change nothing when textures are ignored.
-        "KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
+        "KHR_texture_transform",
+        // Images glint cannot decode: such a texture is dropped with a warning.
+        "KHR_texture_basisu", "EXT_texture_webp",
     };
     return names.count(name) > 0;
 }
@@ -214,6 +225,30 @@ FileGate check_document(const std::string& json_text, const fs::path& folder) {
         }
     }
 
+    // tinygltf 2.7 hands an image in a bufferView to the image callback as a pointer at the view's
+    // byteOffset into the loaded buffer, unchecked: refuse a view that starts past its buffer's
+    // declared byteLength (tinygltf checks loaded buffers against byteLength) before it runs.
+    auto images = doc.find("images"), views = doc.find("bufferViews"), buffers = doc.find("buffers");
+    if (images != doc.end() && images->is_array()) {
+        for (size_t i = 0; i < images->size(); ++i) {
+            const auto& im = (*images)[i];
+            if (!im.is_object() || !im.contains("bufferView") || !im["bufferView"].is_number_unsigned()) continue;
+            const uint64_t v = im["bufferView"].get<uint64_t>();
+            if (views == doc.end() || !views->is_array() || v >= views->size() || !(*views)[v].is_object()) {
+                fail(idx("images", i) + ".bufferView: bufferView " + std::to_string(v) + " does not exist");
+            }
+            const auto& view = (*views)[v];
+            const uint64_t offset = view.value("byteOffset", uint64_t(0)), b = view.value("buffer", uint64_t(0));
+            uint64_t buffer_length = 0;
+            if (buffers != doc.end() && buffers->is_array() && b < buffers->size() && (*buffers)[b].is_object())
+                buffer_length = (*buffers)[b].value("byteLength", uint64_t(0));
+            if (offset >= buffer_length) {
+                fail(idx("images", i) + ": " + idx("bufferViews", v) + " starts at byte " + std::to_string(offset) +
+                     ", past the end of " + idx("buffers", b) + " (" + std::to_string(buffer_length) + " bytes)");
+            }
+        }
+    }
+
     FileGate gate;
     for (const char* array : {"buffers", "images"}) {
         auto it = doc.find(array);
@@ -229,8 +264,12 @@ FileGate check_document(const std::string& json_text, const fs::path& folder) {
             std::string decoded = percent_decode(uri);
             std::string problem = model_io::uri_problem(decoded);
             if (!problem.empty()) fail(path + ": " + problem + ", got " + json_io::describe(*u));
-            if (std::strcmp(array, "images") == 0) continue; // checked, never opened
             Result<fs::path> real = model_io::resolve_inside(folder, decoded);
+            if (std::strcmp(array, "images") == 0) {
+                if (real) gate.allowed.insert(real->string());
+                else gate.image_problems[i] = "cannot open " + json_io::describe(*u) + ": " + real.error().message;
+                continue;
+            }
             if (!real) fail(path + ": cannot open " + json_io::describe(*u) + ": " + real.error().message);
             gate.allowed.insert(real->string());
         }
@@ -343,8 +382,8 @@ struct AccessorRule {
 
 class Loader {
 public:
-    Loader(const tinygltf::Model& gltf, const ModelOptions& options, std::string source)
-        : g_(gltf), options_(options), source_(std::move(source)) {}
+    Loader(const tinygltf::Model& gltf, const ModelOptions& options, std::string source, const FileGate& gate)
+        : g_(gltf), options_(options), source_(std::move(source)), gate_(gate) {}
 
     Model run() {
         check_lights();
@@ -360,7 +399,11 @@ private:
     const tinygltf::Model& g_;
     const ModelOptions& options_;
     std::string source_;
+    const FileGate& gate_;
     Model model_;
+    std::map<int, uint32_t> textures_used_; // glTF texture index -> Model::textures index
+    std::map<int, uint32_t> images_used_;   // glTF image index -> Model::images index
+    uint64_t texels_ = 0;
 
     struct Primitive {
         std::shared_ptr<const Mesh> mesh;
@@ -559,6 +602,33 @@ private:
             }
         }
 
+        for (int set = 0; set < 2; ++set) {
+            const std::string key = "TEXCOORD_" + std::to_string(set);
+            auto it = prim.attributes.find(key);
+            if (it == prim.attributes.end()) continue;
+            const std::string name = path + ".attributes." + key;
+            AccessorView tv = view(it->second, name,
+                                   {{TINYGLTF_TYPE_VEC2},
+                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}});
+            if (tv.count != n) {
+                fail(name + ": has " + std::to_string(tv.count) + " elements, POSITION has " + std::to_string(n));
+            }
+            if (tv.component_type != TINYGLTF_COMPONENT_TYPE_FLOAT && !tv.normalized) {
+                fail(name + ": integer texture coordinates must be normalized");
+            }
+            std::vector<dvec2>& uv = set == 0 ? mesh->uv0 : mesh->uv1;
+            uv.resize(n);
+            for (size_t i = 0; i < n; ++i) {
+                dvec2 t(tv.get(i, 0), tv.get(i, 1));
+                if (!std::isfinite(t.x) || !std::isfinite(t.y) || std::fabs(t.x) > model_io::max_coordinate ||
+                    std::fabs(t.y) > model_io::max_coordinate) {
+                    fail(name + ": texture coordinate " + std::to_string(i) + " is not finite or huge");
+                }
+                uv[i] = t;
+            }
+        }
+
         // Indices, or 0..n-1 for a non-indexed primitive.
         std::vector<uint32_t> indices;
         if (prim.indices >= 0) {
@@ -621,6 +691,7 @@ private:
             if (default_material_ < 0) {
                 default_material_ = int(model_.materials.size());
                 model_.materials.push_back(default_material(scene_defaults(Compat::none)));
+                model_.materials.back().double_sided = false; // glTF's default material is single-sided
             }
             material = uint32_t(default_material_);
         }
@@ -636,8 +707,165 @@ private:
         return v.GetNumberAsDouble();
     }
 
+    // --- textures ----------------------------------------------------------------------------
+
+    static std::optional<TextureFilter> filter_of(int gl, bool* mipmaps, TextureFilter* mip) {
+        switch (gl) {
+        case TINYGLTF_TEXTURE_FILTER_NEAREST: *mipmaps = false; return TextureFilter::nearest;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR: *mipmaps = false; return TextureFilter::linear;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST: *mip = TextureFilter::nearest; return TextureFilter::nearest;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: *mip = TextureFilter::nearest; return TextureFilter::linear;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: *mip = TextureFilter::linear; return TextureFilter::nearest;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: *mip = TextureFilter::linear; return TextureFilter::linear;
+        }
+        return std::nullopt;
+    }
+
+    static TextureWrap wrap_of(int gl, const std::string& path) {
+        switch (gl) {
+        case TINYGLTF_TEXTURE_WRAP_REPEAT: return TextureWrap::repeat;
+        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return TextureWrap::clamp_to_edge;
+        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return TextureWrap::mirrored_repeat;
+        }
+        fail(path + ": " + std::to_string(gl) + " is not a glTF wrap mode (10497, 33071 or 33648)");
+    }
+
+    // glTF's sampler, or its defaults (no sampler, or filters left out): see scene.h's Sampler.
+    Sampler sampler(int index, const std::string& path) const {
+        Sampler out;
+        if (index < 0) return out;
+        if (size_t(index) >= g_.samplers.size()) {
+            fail(path + ".sampler: sampler " + std::to_string(index) + " does not exist (the file has " +
+                 std::to_string(g_.samplers.size()) + ")");
+        }
+        const tinygltf::Sampler& gs = g_.samplers[size_t(index)];
+        const std::string sp = idx("samplers", size_t(index));
+        if (gs.magFilter >= 0) {
+            if (gs.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) out.mag = TextureFilter::nearest;
+            else if (gs.magFilter == TINYGLTF_TEXTURE_FILTER_LINEAR) out.mag = TextureFilter::linear;
+            else fail(sp + ".magFilter: must be 9728 (NEAREST) or 9729 (LINEAR), got " + std::to_string(gs.magFilter));
+        }
+        if (gs.minFilter >= 0) {
+            std::optional<TextureFilter> f = filter_of(gs.minFilter, &out.mipmaps, &out.mip);
+            if (!f) fail(sp + ".minFilter: " + std::to_string(gs.minFilter) + " is not a glTF filter");
+            out.min = *f;
+        }
+        out.wrap_s = wrap_of(gs.wrapS, sp + ".wrapS");
+        out.wrap_t = wrap_of(gs.wrapT, sp + ".wrapT");
+        return out;
+    }
+
+    // The image's bytes: from its checked bufferView, or as our image callback kept them.
+    std::vector<uint8_t> image_bytes(size_t index, const std::string& path) const {
+        const tinygltf::Image& im = g_.images[index];
+        if (im.bufferView >= 0) {
+            if (size_t(im.bufferView) >= g_.bufferViews.size()) {
+                fail(path + ".bufferView: bufferView " + std::to_string(im.bufferView) + " does not exist");
+            }
+            const tinygltf::BufferView& bv = g_.bufferViews[size_t(im.bufferView)];
+            if (bv.buffer < 0 || size_t(bv.buffer) >= g_.buffers.size()) {
+                fail(idx("bufferViews", size_t(im.bufferView)) + ": buffer " + std::to_string(bv.buffer) + " does not exist");
+            }
+            const std::vector<unsigned char>& data = g_.buffers[size_t(bv.buffer)].data;
+            if (uint64_t(bv.byteOffset) > data.size() || uint64_t(bv.byteLength) > data.size() - bv.byteOffset) {
+                fail(path + ": " + idx("bufferViews", size_t(im.bufferView)) + " runs past the end of " +
+                     idx("buffers", size_t(bv.buffer)) + " (" + std::to_string(data.size()) + " bytes)");
+            }
+            return {data.begin() + std::ptrdiff_t(bv.byteOffset), data.begin() + std::ptrdiff_t(bv.byteOffset + bv.byteLength)};
+        }
+        if (im.image.empty()) {
+            auto problem = gate_.image_problems.find(index);
+            fail(path + ": " + (problem != gate_.image_problems.end()
+                                    ? problem->second
+                                    : im.uri.empty() ? std::string("has no image data")
+                                                     : "cannot read \"" + im.uri + "\" (missing, unreadable or empty)"));
+        }
+        return {im.image.begin(), im.image.end()};
+    }
+
+    uint32_t image(int index, const std::string& texture_path) {
+        if (index < 0 || size_t(index) >= g_.images.size()) {
+            fail(texture_path + ".source: image " + std::to_string(index) + " does not exist (the file has " +
+                 std::to_string(g_.images.size()) + ")");
+        }
+        if (auto it = images_used_.find(index); it != images_used_.end()) return it->second;
+        const tinygltf::Image& gi = g_.images[size_t(index)];
+        const std::string path = idx("images", size_t(index));
+        const std::string name = path + (gi.uri.empty() || is_data_uri(gi.uri) ? "" : " (" + gi.uri + ")");
+        Result<TextureImage> decoded = decode_texture_image(name, image_bytes(size_t(index), path));
+        if (!decoded) fail(decoded.error().message);
+        texels_ += uint64_t(decoded->width) * uint64_t(decoded->height);
+        if (texels_ > model_io::max_texels) {
+            fail(path + ": the model's textures have more than " + std::to_string(model_io::max_texels) + " pixels in all");
+        }
+        decoded->name = gi.name.empty() ? name : gi.name;
+        decoded->srgb = true; // base colour and emissive are sRGB-encoded colour (glTF 3.9.2)
+        model_.images.push_back(std::move(*decoded));
+        return images_used_[index] = uint32_t(model_.images.size() - 1);
+    }
+
+    // A material's textureInfo as a TextureRef (with KHR_texture_transform), or none: absent, or
+    // a texture glint cannot read (warned).
+    std::optional<TextureRef> texture_ref(const tinygltf::TextureInfo& info, const std::string& path) {
+        if (info.index < 0) return std::nullopt;
+        if (size_t(info.index) >= g_.textures.size()) {
+            fail(path + ".index: texture " + std::to_string(info.index) + " does not exist (the file has " +
+                 std::to_string(g_.textures.size()) + ")");
+        }
+        TextureRef ref;
+        int texcoord = info.texCoord;
+        if (auto it = info.extensions.find("KHR_texture_transform"); it != info.extensions.end()) {
+            const std::string ep = path + ".extensions.KHR_texture_transform";
+            const tinygltf::Value& e = it->second;
+            auto pair = [&](const char* key, dvec2 fallback) {
+                if (!e.IsObject() || !e.Has(key)) return fallback;
+                const tinygltf::Value& v = e.Get(key);
+                if (!v.IsArray() || v.ArrayLen() != 2 || !v.Get(0).IsNumber() || !v.Get(1).IsNumber()) {
+                    fail(ep + "." + key + ": expected 2 numbers");
+                }
+                dvec2 out(v.Get(0).GetNumberAsDouble(), v.Get(1).GetNumberAsDouble());
+                if (!std::isfinite(out.x) || !std::isfinite(out.y) || std::fabs(out.x) > 1e9 || std::fabs(out.y) > 1e9) {
+                    fail(ep + "." + key + ": must be finite");
+                }
+                return out;
+            };
+            ref.offset = pair("offset", dvec2(0.0));
+            ref.scale = pair("scale", dvec2(1.0));
+            ref.rotation = factor(e, "rotation", 0.0, ep);
+            if (!std::isfinite(ref.rotation) || std::fabs(ref.rotation) > 1e9) fail(ep + ".rotation: must be finite");
+            if (e.IsObject() && e.Has("texCoord")) {
+                double t = factor(e, "texCoord", 0.0, ep);
+                if (!(t >= 0) || t != std::floor(t) || t > 1e9) fail(ep + ".texCoord: must be an integer >= 0");
+                texcoord = int(t);
+            }
+        }
+        if (texcoord < 0) fail(path + ".texCoord: must be >= 0, got " + std::to_string(texcoord));
+        if (texcoord > 1) {
+            model_.warnings.push_back(path + ": uses TEXCOORD_" + std::to_string(texcoord) +
+                                      "; glint reads TEXCOORD_0 and TEXCOORD_1, so this texture is ignored");
+            return std::nullopt;
+        }
+        ref.texcoord = uint32_t(texcoord);
+        const std::string tp = idx("textures", size_t(info.index));
+        auto used = textures_used_.find(info.index);
+        if (used == textures_used_.end()) {
+            const tinygltf::Texture& gt = g_.textures[size_t(info.index)];
+            if (gt.source < 0) {
+                model_.warnings.push_back(tp + ": has no image glint can decode (only PNG and JPEG); it is ignored");
+                return std::nullopt;
+            }
+            Texture t;
+            t.sampler = sampler(gt.sampler, tp);
+            t.image = image(gt.source, tp);
+            model_.textures.push_back(t);
+            used = textures_used_.emplace(info.index, uint32_t(model_.textures.size() - 1)).first;
+        }
+        ref.texture = used->second;
+        return ref;
+    }
+
     void materials() {
-        bool textures = !g_.textures.empty() || !g_.images.empty();
+        bool textures = false; // textures glint does not apply
         for (size_t i = 0; i < g_.materials.size(); ++i) {
             const tinygltf::Material& gm = g_.materials[i];
             const std::string path = idx("materials", i);
@@ -649,11 +877,13 @@ private:
                 return v;
             };
             dvec3 base(1.0);
+            double alpha = 1.0;
             if (!pbr.baseColorFactor.empty()) {
                 if (pbr.baseColorFactor.size() != 4) fail(path + ".pbrMetallicRoughness.baseColorFactor: expected 4 numbers");
                 for (int c = 0; c < 3; ++c) {
                     base[c] = check(pbr.baseColorFactor[size_t(c)], "pbrMetallicRoughness.baseColorFactor", 0, 1);
                 }
+                alpha = check(pbr.baseColorFactor[3], "pbrMetallicRoughness.baseColorFactor", 0, 1);
             }
             double metallic = check(pbr.metallicFactor, "pbrMetallicRoughness.metallicFactor", 0, 1);
             double roughness = check(pbr.roughnessFactor, "pbrMetallicRoughness.roughnessFactor", 0, 1);
@@ -698,10 +928,24 @@ private:
             }
             m.ke = emissive;
 
-            if (pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 ||
-                gm.normalTexture.index >= 0 || gm.occlusionTexture.index >= 0 || gm.emissiveTexture.index >= 0) {
+            // Textures: base colour multiplies ka and kd, emissive multiplies ke (io docs:
+            // docs/scene-format.md). The others have no input in the lecture's model.
+            m.base_color_texture = texture_ref(pbr.baseColorTexture, path + ".pbrMetallicRoughness.baseColorTexture");
+            m.emissive_texture = texture_ref(gm.emissiveTexture, path + ".emissiveTexture");
+            if (pbr.metallicRoughnessTexture.index >= 0 || gm.normalTexture.index >= 0 || gm.occlusionTexture.index >= 0) {
                 textures = true;
             }
+            m.alpha = alpha;
+            if (gm.alphaMode == "MASK") {
+                m.alpha_mode = AlphaMode::mask;
+                m.alpha_cutoff = check(gm.alphaCutoff, "alphaCutoff", 0, 1e9);
+            } else if (gm.alphaMode == "BLEND") {
+                m.alpha_mode = AlphaMode::blend;
+                model_.warnings.push_back(path + " (\"" + m.name + "\"): alphaMode BLEND is drawn opaque (glint does not blend)");
+            } else if (gm.alphaMode != "OPAQUE") {
+                fail(path + ".alphaMode: must be \"OPAQUE\", \"MASK\" or \"BLEND\", got \"" + gm.alphaMode + "\"");
+            }
+            m.double_sided = gm.doubleSided;
             model_.materials.push_back(m);
         }
         textures_ = textures;
@@ -1013,7 +1257,10 @@ private:
     }
 
     void warnings() {
-        if (textures_) model_.warnings.push_back("textures are ignored (glint renders material factors only)");
+        if (textures_) {
+            model_.warnings.push_back("metallic-roughness, normal, occlusion and specular textures are ignored (the "
+                                      "lighting model has no input for them)");
+        }
         if (morph_targets_) model_.warnings.push_back("morph targets are ignored (the base mesh is drawn)");
         if (skins_) model_.warnings.push_back("skins are ignored (meshes are drawn in their bind pose)");
         if (!g_.animations.empty()) model_.warnings.push_back("animations are ignored");
@@ -1044,7 +1291,7 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
 
         tinygltf::TinyGLTF loader;
         loader.SetFsCallbacks({&gate_file_exists, &gate_expand_path, &gate_read_file, &gate_write_file, &gate});
-        loader.SetImageLoader(&ignore_image, nullptr);
+        loader.SetImageLoader(&keep_image_bytes, nullptr);
         tinygltf::Model gltf;
         std::string err, warn;
         bool ok = binary ? loader.LoadBinaryFromMemory(&gltf, &err, &warn,
@@ -1056,9 +1303,9 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
             return input_error(name + ": tinygltf cannot load the file: " +
                                one_line(err.empty() ? "(no reason given)" : err));
         }
-        Model model = Loader(gltf, options, path.generic_string()).run();
-        // tinygltf's warnings, except its notes about image files, which it may not open (the
-        // texture warning above covers them).
+        Model model = Loader(gltf, options, path.generic_string(), gate).run();
+        // tinygltf's warnings, except its notes about image files (an image a material uses and
+        // that cannot be read is an error above; others are never decoded).
         std::istringstream lines(warn);
         for (std::string line; std::getline(lines, line);) {
             if (line.empty() || line.find("image") != std::string::npos || line.find("File not found") != std::string::npos) {

@@ -760,6 +760,20 @@ Result<ImageF> read_image(const std::filesystem::path& path) {
     return input_error(path.string() + ": unsupported image format (expected a PNG, EXR or PFM file)");
 }
 
+Result<ImageF> read_png_bytes(const std::filesystem::path& name, const std::vector<uint8_t>& b) {
+    if (b.size() < 8 || png_sig_cmp(b.data(), 0, 8) != 0)
+        return input_error(name.string() + ": not a PNG file (no PNG signature)");
+    // The IHDR (which must come first) before libpng does any work, as read_image does.
+    if (b.size() >= 24 && std::memcmp(b.data() + 12, "IHDR", 4) == 0) {
+        auto be32 = [&](size_t at) {
+            return uint64_t(b[at]) << 24 | uint64_t(b[at + 1]) << 16 | uint64_t(b[at + 2]) << 8 | uint64_t(b[at + 3]);
+        };
+        if (Status s = check_dimensions(name, be32(16), be32(20)); !s)
+            return s.error();
+    }
+    return read_png(name, b);
+}
+
 Result<std::vector<ImageText>> read_image_text(const std::filesystem::path& path) {
     if (Result<ImageHeader> h = read_image_header(path); !h)
         return h.error();

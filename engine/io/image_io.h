@@ -55,6 +55,10 @@ Result<ImageHeader> read_image_header(const std::filesystem::path& path);
 Result<std::vector<uint8_t>> encode_png(const Image8& image, int compression_level = 6,
                                         const std::vector<ImageText>& text = {});
 
+// A PNG file's bytes already in memory (a glTF texture), decoded as read_image decodes a PNG file:
+// the IHDR size checked against the same limits first; `name` is what messages name.
+Result<ImageF> read_png_bytes(const std::filesystem::path& name, const std::vector<uint8_t>& bytes);
+
 // image_io's limits for untrusted images (see read_image_header), for the format readers.
 Status check_image_dimensions(const std::filesystem::path& path, uint64_t width, uint64_t height);
 

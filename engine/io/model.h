@@ -33,6 +33,8 @@ struct Model {
     std::vector<Object> objects;
     std::vector<Material> materials;
     std::vector<Light> lights;
+    std::vector<TextureImage> images; // decoded, only those the materials' textures use
+    std::vector<Texture> textures;    // referenced by Material::base_color_texture / emissive_texture
     std::optional<Camera> camera;
     std::vector<std::string> warnings; // things ignored on purpose (textures, morph targets, ...)
     dvec3 bounds_min{0.0};
@@ -66,6 +68,7 @@ inline constexpr uint64_t max_faces = uint64_t(1) << 23;          // = the scene
 inline constexpr size_t max_objects = 100000;                     // = the scene file's limit
 inline constexpr size_t max_lights = 1024;                        // = the scene file's limit
 inline constexpr double max_coordinate = 1e12;                    // |position| after reading
+inline constexpr uint64_t max_texels = uint64_t(1) << 26;         // all decoded texture images (256 MiB RGBA8)
 
 // Why `uri` (a reference found inside a model file, already percent-decoded) may not be opened,
 // or empty when it is a plain relative path that stays inside the model's folder. Lexical only.

@@ -68,6 +68,8 @@ Result<Scene> scene_from_model(const Model& model, const std::filesystem::path& 
     scene.render.flat_convention = defaults.flat_convention;
     scene.render.clamp_vertex_colors = defaults.clamp_vertex_colors;
     scene.materials = model.materials;
+    scene.images = model.images;
+    scene.textures = model.textures;
     if (scene.materials.empty()) scene.materials.push_back(default_material(defaults));
     scene.objects = model.objects;
     for (Object& o : scene.objects) {

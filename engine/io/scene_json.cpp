@@ -529,7 +529,18 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
             fail(mesh_path, "the scene has more than " + std::to_string(max_materials) + " materials in all");
         }
         loaded->material_offset = uint32_t(scene.materials.size());
-        scene.materials.insert(scene.materials.end(), model.materials.begin(), model.materials.end());
+        // The model's textures and images join the scene's; its materials' references move with them.
+        const uint32_t texture_offset = uint32_t(scene.textures.size()), image_offset = uint32_t(scene.images.size());
+        scene.images.insert(scene.images.end(), model.images.begin(), model.images.end());
+        for (Texture t : model.textures) {
+            t.image += image_offset;
+            scene.textures.push_back(t);
+        }
+        for (Material m : model.materials) {
+            if (m.base_color_texture) m.base_color_texture->texture += texture_offset;
+            if (m.emissive_texture) m.emissive_texture->texture += texture_offset;
+            scene.materials.push_back(std::move(m));
+        }
         loaded->materials_added = true;
     }
     for (const Object& mo : model.objects) {

@@ -1,5 +1,6 @@
 #include "render/frame_data.h"
 
+#include "model/texturing.h"
 #include "render/variant_key.h"
 #include "scene/camera.h"
 
@@ -46,6 +47,22 @@ gpu::GlintMaterial pack_material(const Material& m) {
     return g;
 }
 
+gpu::GlintSurface pack_surface(const Material& m) {
+    gpu::GlintSurface g{};
+    auto rows = [](const std::optional<TextureRef>& ref, gpu::vec4* u, gpu::vec4* v) {
+        UvTransform t = ref ? uv_transform(*ref) : UvTransform{};
+        *u = v4(t.row_u);
+        *v = v4(t.row_v, ref ? double(ref->texcoord) : 0.0);
+    };
+    rows(m.base_color_texture, &g.base_u, &g.base_v);
+    rows(m.emissive_texture, &g.emissive_u, &g.emissive_v);
+    const float sides = !m.double_sided ? gpu::GLINT_SIDES_SCENE
+                        : *m.double_sided ? gpu::GLINT_SIDES_TWO_SIDED
+                                          : gpu::GLINT_SIDES_CULL;
+    g.flags = gpu::vec4(float(m.alpha), m.alpha_mode == AlphaMode::mask ? float(m.alpha_cutoff) : -1.0f, sides, 0.0f);
+    return g;
+}
+
 dmat4 view_projection(const Scene& scene) {
     double aspect = double(scene.render.width) / double(scene.render.height);
     return projection_matrix(scene.camera, aspect) * view_matrix(scene.camera);
@@ -85,7 +102,20 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
     d.forms = light_forms(d.lights, counts,
                           std::any_of(w.tints.begin(), w.tints.end(), [](dvec3 t) { return t != dvec3(1.0); }));
     d.punctual = std::move(lights);
-    for (const Material& m : scene.materials) d.materials.push_back(pack_material(m));
+    for (const Material& m : scene.materials) {
+        d.materials.push_back(pack_material(m));
+        d.surfaces.push_back(pack_surface(m));
+        d.forms.surface = d.forms.surface || material_has_surface_inputs(m);
+    }
+    const bool uvs = d.forms.surface;
+    auto uv_of = [&](uint32_t v) {
+        gpu::VertexUv u{};
+        u.uv0[0] = float(w.uv0[v].x);
+        u.uv0[1] = float(w.uv0[v].y);
+        u.uv1[0] = float(w.uv1[v].x);
+        u.uv1[1] = float(w.uv1[v].y);
+        return u;
+    };
     d.frame = pack_frame(scene);
     d.triangle_count = uint32_t(w.triangle_count());
 
@@ -106,6 +136,7 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
             put3(fv.light_point, point);
             fv.lit = lit ? 1u : 0u;
             d.flat_vertices.push_back(fv);
+            if (uvs) d.flat_uvs.push_back(uv_of(v));
         };
         if (scene.render.flat_convention == FlatConvention::provoking) {
             // GL_FLAT on GL_TRIANGLES: each triangle is lit at its last vertex with that vertex's
@@ -157,6 +188,8 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
             put3(d.vertices[i].tint, w.tints[i]);
             d.vertices[i].material = w.materials[i];
         }
+        if (uvs)
+            for (size_t i = 0; i < w.positions.size(); ++i) d.uvs.push_back(uv_of(uint32_t(i)));
         d.phong_triangles.assign(w.triangle_count(), 0);
         for (size_t t = 0; t < w.triangle_count(); ++t) {
             const Shading s = face_shading[w.triangle_faces[t]];

@@ -28,6 +28,9 @@ struct FrameData {
     std::vector<PunctualLight> punctual;        // directional, point, spot (see punctual.h)
     std::vector<gpu::GlintLight> lights;        // the same, packed
     std::vector<gpu::GlintMaterial> materials;
+    std::vector<gpu::GlintSurface> surfaces;    // one per material (forms.surface: read by the shaders)
+    std::vector<gpu::VertexUv> uvs;             // parallel to vertices; empty without forms.surface
+    std::vector<gpu::VertexUv> flat_uvs;        // parallel to flat_vertices; empty without forms.surface
     gpu::GlintFrame frame{};
     SceneForms forms;                           // light counts and forms, vertex tints
     uint32_t triangle_count = 0;
@@ -40,6 +43,8 @@ struct FrameData {
 gpu::GlintLight pack_light(const PunctualLight& light);
 gpu::GlintMaterial pack_material(const Material& m);
 gpu::GlintFrame pack_frame(const Scene& scene);
+// The material's texture transforms and texcoord sets, alpha and sides.
+gpu::GlintSurface pack_surface(const Material& m);
 dmat4 view_projection(const Scene& scene); // world -> Vulkan clip space, in double (pack_frame's)
 
 // Counts and forms (shade_scene.glsl's masks) of these packed lights, stored directional, point,

@@ -14,6 +14,8 @@ static_assert(offsetof(GlintLight, attenuation) == 5 * 16);
 static_assert(offsetof(GlintLight, spot) == 6 * 16);
 static_assert(sizeof(GlintMaterial) == 4 * 16, "GlintMaterial is four vec4s");
 static_assert(offsetof(GlintMaterial, ke) == 3 * 16);
+static_assert(sizeof(GlintSurface) == 5 * 16, "GlintSurface is five vec4s");
+static_assert(offsetof(GlintSurface, flags) == 4 * 16);
 static_assert(sizeof(GlintFrame) == 64 + 3 * 16, "GlintFrame: mat4 + three vec4s");
 static_assert(sizeof(GlintFrame) <= 128, "push constants: 128 bytes is the guaranteed minimum");
 
@@ -39,5 +41,13 @@ struct FlatVertex {
     uint32_t lit;
 };
 static_assert(sizeof(FlatVertex) == 56);
+
+// Texture coordinates (vertex buffer binding 1, location 6 of every stage file): TEXCOORD_0 and
+// TEXCOORD_1. Scenes without surface inputs bind one zero element at stride 0.
+struct VertexUv {
+    float uv0[2];
+    float uv1[2];
+};
+static_assert(sizeof(VertexUv) == 16);
 
 } // namespace glint::gpu

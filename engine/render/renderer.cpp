@@ -7,6 +7,7 @@
 #include "render/light_tiles.h"
 #include "render/resource_budget.h"
 #include "render/spec_constants.h"
+#include "render/texture_set.h"
 #include "render/variant_key.h"
 #include "scene/world.h"
 #include "vk/check.h"
@@ -22,6 +23,7 @@
 #include <glint_spirv/phong_frag.h>
 #include <glint_spirv/phong_vert.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <set>
@@ -48,11 +50,12 @@ struct BindingSlot {
     uint32_t binding;
     VkDescriptorType type;
 };
-constexpr uint32_t kBindings = 3;
+constexpr uint32_t kBindings = 4;
 constexpr BindingSlot kBindingSlots[kBindings] = {
     {gpu::GLINT_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {gpu::GLINT_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {gpu::GLINT_BINDING_LIGHTS_UNIFORM, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
+    {gpu::GLINT_BINDING_SURFACES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
 };
 
 VkFormat color_format(const VariantKey& k) {
@@ -60,8 +63,9 @@ VkFormat color_format(const VariantKey& k) {
     return k.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
 }
 
-// Vertex input of each variant: locations as declared in shaders/*.vert.glsl.
-void vertex_layout(Shading shading, vk::GraphicsPipelineDesc& d) {
+// Vertex input of each variant: locations as declared in shaders/*.vert.glsl. Binding 1 holds
+// the texture coordinates; variants without surface inputs read one zero element (stride 0).
+void vertex_layout(Shading shading, bool surface, vk::GraphicsPipelineDesc& d) {
     using gpu::FlatVertex;
     using gpu::Vertex;
     if (shading == Shading::flat) {
@@ -79,6 +83,8 @@ void vertex_layout(Shading shading, vk::GraphicsPipelineDesc& d) {
                         {2, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, tint)},
                         {3, 0, VK_FORMAT_R32_UINT, offsetof(Vertex, material)}};
     }
+    d.bindings.push_back({1, surface ? uint32_t(sizeof(gpu::VertexUv)) : 0u, VK_VERTEX_INPUT_RATE_VERTEX});
+    d.attributes.push_back({6, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
 }
 
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout new_layout,
@@ -110,6 +116,8 @@ struct Renderer::Impl {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;
+    std::unique_ptr<TextureSet> textures;
+    vk::Buffer zero_uv; // the stride-0 texture coordinates of variants without surface inputs
     std::unordered_map<VariantKey, VkPipeline, VariantKeyHash> pipelines;
 
     // Render targets, rebuilt when size, format or sample count change.
@@ -128,7 +136,7 @@ struct Renderer::Impl {
     VariantKey key; // of the last light set (they differ only in light counts and forms)
     gpu::GlintFrame frame{};
     VkClearColorValue background{};
-    vk::Buffer flat_vertices, vertices, indices, lights, light_sets, materials;
+    vk::Buffer flat_vertices, vertices, indices, lights, light_sets, materials, surfaces, uvs, flat_uvs;
     // One draw per shading mode in the scene, and for Phong one per light rectangle when light
     // culling splits the image.
     struct Draw {
@@ -137,6 +145,7 @@ struct Renderer::Impl {
         bool flat_stream = false;  // flat objects' polygons (their own vertex stream)
         uint32_t light_offset = 0; // dynamic offset of the rectangle's light set in light_sets
         uint32_t first_index = 0, index_count = 0;
+        VkDescriptorSet textures = VK_NULL_HANDLE; // set 1: the draw's material's textures
     };
     std::vector<Draw> draws;
     FrameStats stats;
@@ -160,6 +169,11 @@ struct Renderer::Impl {
         lights.reset();
         light_sets.reset();
         materials.reset();
+        surfaces.reset();
+        uvs.reset();
+        flat_uvs.reset();
+        zero_uv.reset();
+        textures.reset();
         cache.reset();
     }
 
@@ -176,13 +190,18 @@ struct Renderer::Impl {
         si.pBindings = b;
         VK_CHECK(vkCreateDescriptorSetLayout(ctx->device, &si, nullptr, &set_layout));
         VkPushConstantRange pc{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GlintFrame)};
+        textures = std::make_unique<TextureSet>(*ctx);
+        const VkDescriptorSetLayout sets[2] = {set_layout, textures->layout()};
+        static_assert(gpu::GLINT_SET_TEXTURES == 1);
+        const gpu::VertexUv zero{};
+        zero_uv = vk::create_buffer_with(*ctx, &zero, sizeof zero, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
         VkPipelineLayoutCreateInfo li{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-        li.setLayoutCount = 1;
-        li.pSetLayouts = &set_layout;
+        li.setLayoutCount = 2;
+        li.pSetLayouts = sets;
         li.pushConstantRangeCount = 1;
         li.pPushConstantRanges = &pc;
         VK_CHECK(vkCreatePipelineLayout(ctx->device, &li, nullptr, &layout));
-        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1}};
+        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1}};
         VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         pi.maxSets = 1;
         pi.poolSizeCount = 2;
@@ -201,7 +220,7 @@ struct Renderer::Impl {
         d.fragment = frag[int(k.shading)];
         d.specialization = &spec;
         d.layout = layout;
-        vertex_layout(k.shading, d);
+        vertex_layout(k.shading, k.surface, d);
         d.color_format = color_format(k);
         d.depth_format = kDepthFormat;
         d.samples = k.msaa4 ? VK_SAMPLE_COUNT_4_BIT : VK_SAMPLE_COUNT_1_BIT;
@@ -292,6 +311,7 @@ struct Renderer::Impl {
         struct Range {
             Shading shading;
             uint32_t first, count, rect; // rect: index into plan.rects for Phong, else unused
+            uint32_t material = 0;       // textured scenes: the one material the range draws
         };
         std::vector<uint32_t> all_indices = fd.flat_indices;
         std::vector<Range> ranges;
@@ -312,6 +332,31 @@ struct Renderer::Impl {
             }
         } else {
             append(Shading::phong, fd.phong_indices.data(), fd.phong_indices.size(), 0);
+        }
+        // A textured scene draws each range's triangles material by material (stable order within
+        // a material), so that each draw binds its material's textures (render/texture_set.h).
+        if (!scene.textures.empty()) {
+            std::vector<Range> by_material;
+            std::vector<std::pair<uint32_t, uint32_t>> tris; // (material, first index)
+            for (const Range& range : ranges) {
+                tris.clear();
+                for (uint32_t i = range.first; i < range.first + range.count; i += 3) {
+                    const uint32_t v = all_indices[i];
+                    tris.push_back({range.shading == Shading::flat ? fd.flat_vertices[v].material : fd.vertices[v].material, i});
+                }
+                std::stable_sort(tris.begin(), tris.end(), [](auto a, auto b) { return a.first < b.first; });
+                std::vector<uint32_t> sorted;
+                sorted.reserve(range.count);
+                for (size_t k = 0; k < tris.size(); ++k) {
+                    const auto [material, i] = tris[k];
+                    if (k == 0 || material != tris[k - 1].first)
+                        by_material.push_back({range.shading, range.first + uint32_t(sorted.size()), 0, range.rect, material});
+                    sorted.insert(sorted.end(), all_indices.begin() + i, all_indices.begin() + i + 3);
+                    by_material.back().count += 3;
+                }
+                std::copy(sorted.begin(), sorted.end(), all_indices.begin() + range.first);
+            }
+            ranges = std::move(by_material);
         }
         flat_vertices.reset();
         vertices.reset();
@@ -366,6 +411,14 @@ struct Renderer::Impl {
                                             VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
         materials = vk::create_buffer_with(*ctx, fd.materials.data(), fd.materials.size() * sizeof(gpu::GlintMaterial),
                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        surfaces = vk::create_buffer_with(*ctx, fd.surfaces.data(), fd.surfaces.size() * sizeof(gpu::GlintSurface),
+                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        uvs.reset();
+        flat_uvs.reset();
+        if (!fd.uvs.empty()) uvs = vk::create_buffer_with(*ctx, fd.uvs.data(), fd.uvs.size() * sizeof(gpu::VertexUv), vb);
+        if (!fd.flat_uvs.empty())
+            flat_uvs = vk::create_buffer_with(*ctx, fd.flat_uvs.data(), fd.flat_uvs.size() * sizeof(gpu::VertexUv), vb);
+        textures->upload(*ctx, scene);
 
         VK_CHECK(vkResetDescriptorPool(ctx->device, pool, 0));
         VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -375,7 +428,8 @@ struct Renderer::Impl {
         VK_CHECK(vkAllocateDescriptorSets(ctx->device, &ai, &set));
         VkDescriptorBufferInfo bi[kBindings] = {{lights.buffer, 0, VK_WHOLE_SIZE},
                                                 {materials.buffer, 0, VK_WHOLE_SIZE},
-                                                {light_sets.buffer, 0, set_range}};
+                                                {light_sets.buffer, 0, set_range},
+                                                {surfaces.buffer, 0, VK_WHOLE_SIZE}};
         VkWriteDescriptorSet w[kBindings]{};
         for (uint32_t i = 0; i < kBindings; ++i) {
             w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -397,6 +451,7 @@ struct Renderer::Impl {
             SceneForms forms = split && k != full_set
                                    ? light_forms(packed_sets[k], count_kinds(punctual_sets[k]), fd.forms.tinted)
                                    : fd.forms;
+            forms.surface = fd.forms.surface;
             key = make_variant_key(r, sh, forms, t == Target::rgba32f, lights_in_uniform);
             bool c = false;
             it->second = pipeline_for(key, &c);
@@ -417,6 +472,7 @@ struct Renderer::Impl {
             d.light_offset = uint32_t(k * set_stride);
             d.first_index = range.first;
             d.index_count = range.count;
+            d.textures = textures->set_for(scene.textures.empty() ? UINT32_MAX : range.material);
             draws.push_back(d);
         }
         if (draws.empty()) key = make_variant_key(r, r.shading, fd.forms, t == Target::rgba32f, lights_in_uniform);
@@ -489,15 +545,21 @@ struct Renderer::Impl {
         }
         VkPipeline bound = VK_NULL_HANDLE;
         VkBuffer bound_vertices = VK_NULL_HANDLE;
+        VkDescriptorSet bound_textures = VK_NULL_HANDLE;
         for (const Draw& d : draws) {
             if (d.pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = d.pipeline);
             VkBuffer vb = d.flat_stream ? flat_vertices.buffer : vertices.buffer;
             if (vb != bound_vertices) {
-                VkDeviceSize offset = 0;
-                vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+                const vk::Buffer& uv = d.flat_stream ? flat_uvs : uvs;
+                VkBuffer streams[2] = {vb, uv.buffer ? uv.buffer : zero_uv.buffer};
+                VkDeviceSize offsets[2] = {0, 0};
+                vkCmdBindVertexBuffers(cmd, 0, 2, streams, offsets);
                 bound_vertices = vb;
             }
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 1, &d.light_offset);
+            if (d.textures != bound_textures)
+                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, gpu::GLINT_SET_TEXTURES, 1,
+                                        &(bound_textures = d.textures), 0, nullptr);
             vkCmdSetScissor(cmd, 0, 1, &d.scissor);
             vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, 0, 0);
         }

@@ -28,9 +28,10 @@ struct SpecValues {
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
     uint32_t tinted = 1;
+    uint32_t surface = 0;
 };
 
-inline constexpr std::array<VkSpecializationMapEntry, 13> kSpecEntries{{
+inline constexpr std::array<VkSpecializationMapEntry, 14> kSpecEntries{{
     {gpu::GLINT_SC_DIRECTIONAL_COUNT, offsetof(SpecValues, directional_count), 4},
     {gpu::GLINT_SC_POINT_COUNT, offsetof(SpecValues, point_count), 4},
     {gpu::GLINT_SC_SPOT_COUNT, offsetof(SpecValues, spot_count), 4},
@@ -44,6 +45,7 @@ inline constexpr std::array<VkSpecializationMapEntry, 13> kSpecEntries{{
     {gpu::GLINT_SC_RANGE_MASK, offsetof(SpecValues, range_mask), 4},
     {gpu::GLINT_SC_SMOOTH_MASK, offsetof(SpecValues, smooth_mask), 4},
     {gpu::GLINT_SC_TINTED, offsetof(SpecValues, tinted), 4},
+    {gpu::GLINT_SC_SURFACE, offsetof(SpecValues, surface), 4},
 }};
 static_assert(kSpecEntries.size() * 4 == sizeof(SpecValues), "every SpecValues field has an entry");
 
@@ -62,6 +64,7 @@ inline SpecValues spec_values(const VariantKey& k) {
     v.range_mask = k.range_mask;
     v.smooth_mask = k.smooth_mask;
     v.tinted = k.tinted;
+    v.surface = k.surface;
     return v;
 }
 

@@ -12,6 +12,7 @@
 //   bit   9    msaa 4x
 //   bit  10    tinted          the scene has vertex colours other than white
 //   bit  11    lights uniform  lights read from the uniform buffer (they fit in it)
+//   bit  12    surface         materials have textures, alpha masks or their own sides (glTF)
 //   bits 16-27 directional light count   (at most 4095)
 //   bits 28-43 point light count, area samples included (at most 65535)
 //   bits 44-55 spot light count          (at most 4095)
@@ -44,6 +45,7 @@ struct VariantKey {
     bool msaa4 = false;
     bool tinted = true;
     bool lights_in_uniform = false;
+    bool surface = false;
     PunctualCounts counts;
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
@@ -52,7 +54,7 @@ struct VariantKey {
         return uint64_t(shading) | uint64_t(blinn) << 2 | uint64_t(infinite_viewer) << 3 |
                uint64_t(two_sided) << 4 | uint64_t(specular) << 5 | uint64_t(clamp_vertex) << 6 |
                uint64_t(float_target) << 7 | uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 | uint64_t(tinted) << 10 |
-               uint64_t(lights_in_uniform) << 11 | uint64_t(counts.directional & 0xfff) << 16 |
+               uint64_t(lights_in_uniform) << 11 | uint64_t(surface) << 12 | uint64_t(counts.directional & 0xfff) << 16 |
                uint64_t(counts.point & 0xffff) << 28 | uint64_t(counts.spot & 0xfff) << 44;
     }
     uint64_t forms() const { return uint64_t(range_mask) | uint64_t(smooth_mask) << 32; }
@@ -75,6 +77,7 @@ struct SceneForms {
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
     bool tinted = true;
+    bool surface = false; // some material has surface inputs (material_has_surface_inputs)
 };
 
 // lights_in_uniform: the renderer decides, from the light count and the device's uniform limit.
@@ -92,6 +95,7 @@ inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, con
     k.srgb = !float_target && r.srgb;
     k.msaa4 = r.msaa == 4;
     k.tinted = forms.tinted;
+    k.surface = forms.surface;
     k.lights_in_uniform = lights_in_uniform;
     k.counts = forms.counts;
     k.range_mask = forms.range_mask;

@@ -121,6 +121,8 @@ public:
         out_.positions.push_back(mesh_.positions[v]);
         out_.normals.push_back(normal);
         if (mesh_.colors.size() == mesh_.positions.size()) out_.colors.push_back(mesh_.colors[v]);
+        if (mesh_.uv0.size() == mesh_.positions.size()) out_.uv0.push_back(mesh_.uv0[v]);
+        if (mesh_.uv1.size() == mesh_.positions.size()) out_.uv1.push_back(mesh_.uv1[v]);
         copies_[v].push_back({normal, index});
         out_.face_indices.push_back(index);
     }

@@ -18,6 +18,9 @@ constexpr size_t max_materials = 65536;
 constexpr size_t max_lights = 1024;
 constexpr int max_samples_per_light = 4096;
 constexpr int max_segments = 65536;
+// Textures: as many as the model loader reads (io/model.h's max_textures).
+constexpr size_t max_texture_count = 4096;
+constexpr int max_texture_size = 16384;
 
 std::string num(double v) {
     char buf[32];
@@ -60,7 +63,24 @@ Status check_render(const RenderSettings& r) {
     return Ok{};
 }
 
-Status check_material(const Material& m, const std::string& p) {
+Status check_texture_ref(const std::optional<TextureRef>& ref, size_t textures, const std::string& p) {
+    if (!ref) return Ok{};
+    if (ref->texture >= textures)
+        return bad(p + ".texture", std::to_string(ref->texture) + " is out of range (the scene has " +
+                                       std::to_string(textures) + " textures)");
+    if (ref->texcoord > 1) return bad(p + ".texcoord", "must be 0 or 1, got " + std::to_string(ref->texcoord));
+    if (!std::isfinite(ref->offset.x) || !std::isfinite(ref->offset.y) || !std::isfinite(ref->rotation) ||
+        !std::isfinite(ref->scale.x) || !std::isfinite(ref->scale.y))
+        return bad(p, "offset, rotation and scale must be finite");
+    return Ok{};
+}
+
+Status check_material(const Material& m, const std::string& p, size_t textures) {
+    if (Status s = check_texture_ref(m.base_color_texture, textures, p + ".base_color_texture"); !s) return s;
+    if (Status s = check_texture_ref(m.emissive_texture, textures, p + ".emissive_texture"); !s) return s;
+    if (!(m.alpha >= 0 && m.alpha <= 1)) return bad(p + ".alpha", "must be in [0, 1], got " + num(m.alpha));
+    if (!(m.alpha_cutoff >= 0) || !std::isfinite(m.alpha_cutoff))
+        return bad(p + ".alpha_cutoff", "must be finite and >= 0, got " + num(m.alpha_cutoff));
     if (!non_negative(m.ka)) return bad(p + ".ka", "must be finite and >= 0, got " + vec(m.ka));
     if (!non_negative(m.kd)) return bad(p + ".kd", "must be finite and >= 0, got " + vec(m.kd));
     if (!non_negative(m.ks)) return bad(p + ".ks", "must be finite and >= 0, got " + vec(m.ks));
@@ -82,6 +102,14 @@ Status check_mesh(const MeshShape& s, const std::string& p) {
     if (!m.colors.empty() && m.colors.size() != n)
         return bad(p + ".colors", "must be empty or one per position (" + std::to_string(n) + "), got " +
                                       std::to_string(m.colors.size()));
+    for (const auto& [uv, name] : {std::pair{&m.uv0, ".uv0"}, std::pair{&m.uv1, ".uv1"}}) {
+        if (!uv->empty() && uv->size() != n)
+            return bad(p + name, "must be empty or one per position (" + std::to_string(n) + "), got " +
+                                     std::to_string(uv->size()));
+        for (size_t i = 0; i < uv->size(); ++i)
+            if (!std::isfinite((*uv)[i].x) || !std::isfinite((*uv)[i].y))
+                return bad(p + name + "[" + std::to_string(i) + "]", "must be finite");
+    }
     if (m.face_offsets.empty() || m.face_offsets.front() != 0 || m.face_offsets.back() != m.face_indices.size())
         return bad(p + ".face_offsets", "must start at 0 and end at face_indices.size() (" +
                                             std::to_string(m.face_indices.size()) + ")");
@@ -178,6 +206,29 @@ Status check_light(const Light& l, const std::string& p) {
     return Ok{};
 }
 
+// Texture images: the renderer's limits, and pixels that match the size.
+Status check_textures(const Scene& scene) {
+    if (scene.images.size() > max_texture_count || scene.textures.size() > max_texture_count)
+        return bad("textures", "at most " + std::to_string(max_texture_count) + " images and textures, got " +
+                                   std::to_string(scene.images.size()) + " and " + std::to_string(scene.textures.size()));
+    for (size_t i = 0; i < scene.images.size(); ++i) {
+        const TextureImage& im = scene.images[i];
+        if (im.width < 1 || im.height < 1 || im.width > max_texture_size || im.height > max_texture_size)
+            return bad(at("images", i), "width and height must be in [1, " + std::to_string(max_texture_size) + "], got " +
+                                            std::to_string(im.width) + "x" + std::to_string(im.height));
+        if (im.rgba.size() != size_t(im.width) * size_t(im.height) * 4)
+            return bad(at("images", i) + ".rgba", "must hold width * height * 4 bytes (" +
+                                                      std::to_string(size_t(im.width) * size_t(im.height) * 4) +
+                                                      "), got " + std::to_string(im.rgba.size()));
+    }
+    for (size_t i = 0; i < scene.textures.size(); ++i)
+        if (scene.textures[i].image >= scene.images.size())
+            return bad(at("textures", i) + ".image", std::to_string(scene.textures[i].image) +
+                                                         " is out of range (the scene has " +
+                                                         std::to_string(scene.images.size()) + " images)");
+    return Ok{};
+}
+
 } // namespace
 
 Material default_material() { return default_material(scene_defaults(Compat::none)); }
@@ -189,7 +240,8 @@ Status validate_scene(const Scene& scene) {
     if (scene.materials.size() > max_materials)
         return bad("materials", "at most " + std::to_string(max_materials) + ", got " + std::to_string(scene.materials.size()));
     for (size_t i = 0; i < scene.materials.size(); ++i)
-        if (Status s = check_material(scene.materials[i], at("materials", i)); !s) return s;
+        if (Status s = check_material(scene.materials[i], at("materials", i), scene.textures.size()); !s) return s;
+    if (Status s = check_textures(scene); !s) return s;
     const size_t materials = std::max<size_t>(scene.materials.size(), 1); // empty: the default one
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];

@@ -53,6 +53,8 @@ WorldMesh build_world(const Scene& scene) {
             world.normals.push_back(bad_normal[v] ? dvec3(0, 1, 0) : n / len);
             world.tints.push_back(tinted ? mesh.colors[v] : dvec3(1));
             world.materials.push_back(object.material);
+            world.uv0.push_back(mesh.uv0.size() == mesh.positions.size() ? mesh.uv0[v] : dvec2(0.0));
+            world.uv1.push_back(mesh.uv1.size() == mesh.positions.size() ? mesh.uv1[v] : dvec2(0.0));
         }
 
         // Faces, their world-space normals and centroids, and their triangles.

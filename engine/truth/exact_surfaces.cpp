@@ -1,5 +1,7 @@
 #include "truth/exact_surfaces.h"
 
+#include "model/texturing.h"
+
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -148,7 +150,7 @@ struct ExactScene::MeshPart {
     uint32_t object = 0;
 };
 
-ExactScene::ExactScene(const Scene& scene, int teapot_tessellation) {
+ExactScene::ExactScene(const Scene& scene, int teapot_tessellation) : scene_(&scene) {
     for (uint32_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
         auto analytic = std::make_unique<Analytic>();
@@ -202,6 +204,7 @@ ExactScene::ExactScene(const Scene& scene, int teapot_tessellation) {
         if (auto* t = std::get_if<TeapotShape>(&single.objects.back().shape))
             t->tessellation = std::max(t->tessellation, teapot_tessellation);
         single.materials = scene.materials;
+        single.render = scene.render;
         auto part = std::make_unique<MeshPart>();
         part->world = build_world(single);
         part->bvh = std::make_unique<TriangleBvh>(part->world);
@@ -229,9 +232,21 @@ SurfaceHit ExactScene::intersect(const Ray& ray) const {
         best.object = a->object;
     }
     for (const auto& m : meshes_) {
-        Hit h = m->bvh->intersect(ray, 1e-9, best.t);
-        if (!h.hit()) continue;
         const WorldMesh& w = m->world;
+        Hit h = m->bvh->intersect(ray, 1e-9, best.t);
+        // Holes (culled back faces, masked texels): the ray goes on.
+        for (; h.hit(); h = m->bvh->intersect(ray, h.t, best.t)) {
+            const Material& mat = scene_->materials[w.materials[w.triangles[3 * h.triangle]]];
+            if (!material_has_surface_inputs(mat)) break;
+            uint32_t i0 = w.triangles[3 * h.triangle], i1 = w.triangles[3 * h.triangle + 1], i2 = w.triangles[3 * h.triangle + 2];
+            double b0 = 1 - h.b1 - h.b2;
+            dvec3 ng = glm::cross(w.positions[i1] - w.positions[i0], w.positions[i2] - w.positions[i0]);
+            if (glm::dot(ng, ray.direction) > 0 && back_face(scene_->render, mat) == BackFace::culled) continue;
+            const SurfaceTexels t = surface_texels(*scene_, mat, b0 * w.uv0[i0] + h.b1 * w.uv0[i1] + h.b2 * w.uv0[i2],
+                                                   b0 * w.uv1[i0] + h.b1 * w.uv1[i1] + h.b2 * w.uv1[i2]);
+            if (!masked_out(mat, t.alpha)) break;
+        }
+        if (!h.hit()) continue;
         uint32_t i0 = w.triangles[3 * h.triangle], i1 = w.triangles[3 * h.triangle + 1], i2 = w.triangles[3 * h.triangle + 2];
         double b0 = 1 - h.b1 - h.b2;
         dvec3 ng = glm::cross(w.positions[i1] - w.positions[i0], w.positions[i2] - w.positions[i0]);
@@ -243,6 +258,8 @@ SurfaceHit ExactScene::intersect(const Ray& ray) const {
         best.geometric = lg > 0 ? ng / lg : dvec3(0, 1, 0);
         best.normal = ln > 1e-20 ? n / ln : best.geometric;
         best.tint = b0 * w.tints[i0] + h.b1 * w.tints[i1] + h.b2 * w.tints[i2];
+        best.uv0 = b0 * w.uv0[i0] + h.b1 * w.uv0[i1] + h.b2 * w.uv0[i2];
+        best.uv1 = b0 * w.uv1[i0] + h.b1 * w.uv1[i1] + h.b2 * w.uv1[i2];
         best.material = w.materials[i0];
         best.object = m->object;
     }

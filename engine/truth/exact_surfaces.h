@@ -21,11 +21,14 @@ struct SurfaceHit {
     dvec3 normal{0, 1, 0};   // unit, world space, the surface's outward (front) side
     dvec3 geometric{0, 1, 0}; // unit front-side geometric normal (decides which side the ray hit)
     dvec3 tint{1};
+    dvec2 uv0{0.0}, uv1{0.0}; // texture coordinates (meshes; analytic shapes have none: 0)
     uint32_t material = 0;
     uint32_t object = UINT32_MAX;
     bool hit() const { return object != UINT32_MAX; }
 };
 
+// Meshes whose material culls back faces or masks by alpha (model/texturing.h) have holes there:
+// intersect() goes on past them, as the renderers do.
 class ExactScene {
 public:
     // teapot_tessellation: the per-patch tessellation that stands for the Bezier surface.
@@ -39,6 +42,7 @@ public:
 private:
     std::vector<std::unique_ptr<Analytic>> analytic_;
     std::vector<std::unique_ptr<MeshPart>> meshes_;
+    const Scene* scene_ = nullptr;
 };
 
 } // namespace glint

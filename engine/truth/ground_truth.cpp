@@ -1,6 +1,7 @@
 #include "truth/ground_truth.h"
 
 #include "model/lighting.h"
+#include "model/texturing.h"
 #include "scene/camera.h"
 #include "truth/exact_surfaces.h"
 #include "truth/parallel.h"
@@ -122,9 +123,12 @@ SurfaceHit TruthSampler::hit(const Ray& ray) const { return s_->exact->intersect
 // The shading normal and material at a hit, as the truth uses them.
 static void surface_of(const Scene& scene, const Ray& ray, const SurfaceHit& h, dvec3* n, Material* m) {
     bool back = glm::dot(h.geometric, ray.direction) > 0;
+    const Material& material = scene.materials[h.material];
     *n = h.normal;
-    if (scene.render.two_sided && back) *n = -*n;
-    *m = tinted(scene.materials[h.material], h.tint);
+    if (back && back_face(scene.render, material) == BackFace::flipped) *n = -*n;
+    // Textures: the same texels as the renderers (model/texturing.h: level 0, the sampler's
+    // magnification filter).
+    *m = tinted(textured(scene, material, h.uv0, h.uv1), h.tint);
 }
 
 dvec3 TruthSampler::area_integral(size_t k, const Ray& ray, const SurfaceHit& h) const {

@@ -127,7 +127,7 @@ void Image::reset() {
 }
 
 Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
-                   VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mip_levels) {
     Image img;
     img.device = ctx.device;
     img.format = format;
@@ -137,7 +137,7 @@ Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSam
     ci.imageType = VK_IMAGE_TYPE_2D;
     ci.format = format;
     ci.extent = {extent.width, extent.height, 1};
-    ci.mipLevels = 1;
+    ci.mipLevels = mip_levels;
     ci.arrayLayers = 1;
     ci.samples = samples;
     ci.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -155,7 +155,7 @@ Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSam
     vi.image = img.image;
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = format;
-    vi.subresourceRange = {aspect, 0, 1, 0, 1};
+    vi.subresourceRange = {aspect, 0, mip_levels, 0, 1};
     VK_CHECK(vkCreateImageView(ctx.device, &vi, nullptr, &img.view));
     return img;
 }

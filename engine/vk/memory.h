@@ -65,8 +65,8 @@ struct Image {
     void reset();
 };
 
-// Device-local 2D image with one mip level and a view of `aspect`.
+// Device-local 2D image with `mip_levels` levels and a view of `aspect` over all of them.
 Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
-                   VkImageUsageFlags usage, VkImageAspectFlags aspect);
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mip_levels = 1);
 
 } // namespace glint::vk

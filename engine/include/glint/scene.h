@@ -19,6 +19,7 @@
 namespace glint {
 
 using glm::dmat4;
+using glm::dvec2;
 using glm::dvec3;
 
 enum class Shading : uint8_t { flat, gouraud, phong };
@@ -59,6 +60,53 @@ struct RenderSettings {
     double light_cutoff = 0.0;
 };
 
+// Textures (glTF's baseColorTexture and emissiveTexture). They only change the material's inputs:
+// at a surface point ka and kd are multiplied by the base-colour texel, ke by the emissive texel;
+// the lighting equation is the same. Texels are decoded to linear (sRGB images) before use.
+enum class TextureFilter : uint8_t { nearest, linear };
+enum class TextureWrap : uint8_t { repeat, clamp_to_edge, mirrored_repeat };
+
+// glTF's sampler. Defaults (a glTF sampler without filters): linear magnification, trilinear
+// minification, repeat.
+struct Sampler {
+    TextureFilter mag = TextureFilter::linear;
+    TextureFilter min = TextureFilter::linear;
+    bool mipmaps = true;                          // the min filter reads mip levels
+    TextureFilter mip = TextureFilter::linear;    // between levels (with mipmaps)
+    TextureWrap wrap_s = TextureWrap::repeat;
+    TextureWrap wrap_t = TextureWrap::repeat;
+};
+
+// Decoded pixels: RGBA8, tightly packed, top row first (glTF's UV (0,0) is the top-left corner).
+struct TextureImage {
+    std::string name;
+    int width = 0;
+    int height = 0;
+    std::vector<uint8_t> rgba; // width * height * 4
+    bool srgb = true;          // colour data: sRGB-encoded RGB, linear alpha
+};
+
+struct Texture {
+    uint32_t image = 0; // index into Scene::images
+    Sampler sampler;
+};
+
+// A material's use of a texture, with KHR_texture_transform: uv' = T * R * S * uv, with
+// R = [cos r, sin r; -sin r, cos r] (the extension's matrix; rotation in radians).
+struct TextureRef {
+    uint32_t texture = 0;  // index into Scene::textures
+    uint32_t texcoord = 0; // 0: Mesh::uv0, 1: Mesh::uv1
+    dvec2 offset{0.0};
+    double rotation = 0;
+    dvec2 scale{1.0};
+};
+
+enum class AlphaMode : uint8_t {
+    opaque, // alpha ignored
+    mask,   // fragments with alpha < alpha_cutoff are discarded (holes)
+    blend,  // drawn opaque (glint does not blend; the loader warns)
+};
+
 // Defaults are a scene file's (io/scene_defaults.h, glint's own mode): ka = kd, shininess 32.
 struct Material {
     std::string name;
@@ -67,6 +115,15 @@ struct Material {
     dvec3 ks{0.0};
     dvec3 ke{0.0};     // emission, added as is
     double shininess = 32;
+    std::optional<TextureRef> base_color_texture; // multiplies ka and kd (rgb), alpha (a)
+    std::optional<TextureRef> emissive_texture;   // multiplies ke
+    double alpha = 1.0;                           // glTF baseColorFactor.a
+    AlphaMode alpha_mode = AlphaMode::opaque;
+    double alpha_cutoff = 0.5;                    // mask only
+    // Unset: the scene's rule (no culling; render.two_sided flips back-face normals). false: back
+    // faces are culled (glTF's default); true: drawn, lit with the normal flipped (two-sided).
+    // render.two_sided = true makes every material two-sided.
+    std::optional<bool> double_sided;
 };
 
 enum class LightType : uint8_t { directional, point, spot, area };
@@ -111,6 +168,8 @@ struct Mesh {
     std::vector<dvec3> positions;
     std::vector<dvec3> normals;  // empty, or one per position
     std::vector<dvec3> colors;   // empty, or one per position (glTF COLOR_0): multiplies ka and kd
+    std::vector<dvec2> uv0;      // empty, or one per position (glTF TEXCOORD_0)
+    std::vector<dvec2> uv1;      // empty, or one per position (glTF TEXCOORD_1)
     std::vector<uint32_t> face_offsets{0}; // face f uses face_indices[face_offsets[f] .. face_offsets[f+1])
     std::vector<uint32_t> face_indices;
 
@@ -165,7 +224,14 @@ struct Scene {
     std::vector<Material> materials; // never empty after loading (a default material is added)
     std::vector<Object> objects;
     std::vector<Light> lights;
+    std::vector<TextureImage> images; // decoded texture images (glTF)
+    std::vector<Texture> textures;    // image + sampler, referenced by materials
 };
+
+// Whether a material needs the texture / alpha / sidedness path (a scene without any pays nothing).
+inline bool material_has_surface_inputs(const Material& m) {
+    return m.base_color_texture || m.emissive_texture || m.alpha_mode == AlphaMode::mask || m.double_sided;
+}
 
 // One shading for the whole scene, overriding the objects' own (what CLI flags and overrides do).
 inline void set_scene_shading(Scene& scene, Shading shading) {

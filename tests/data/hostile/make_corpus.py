@@ -464,6 +464,81 @@ compressed = b"".join(co.compress(row) for _ in range(h)) + co.flush()
 put(P + "large_16384x8192.png", SIG + ihdr(w, h, ctype=0) + chunk(b"IDAT", compressed) + chunk(b"IEND", b""),
     DIFF_PNG, 3, "sizes differ")
 
+# ---- glTF textures: images are untrusted too --------------------------------------------------
+# A textured triangle whose baseColorTexture reads images[0]; each file breaks one thing. The
+# size limits are the texture limits of docs/scene-format.md (8192 per side, 2^24 pixels).
+
+UV = struct.pack("<6f", 0, 0, 1, 0, 0, 1)
+
+
+def textured(image=None, texture=None, sampler=None, material=None, uv=None, **parts):
+    data = TRI + UV
+    doc = json.loads(gltf(
+        meshes=[{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "material": 0}]}],
+        accessors=[{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                    "min": [0, 0, 0], "max": [1, 1, 0]},
+                   uv or {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}],
+        bufferViews=[{"buffer": 0, "byteLength": len(TRI)},
+                     {"buffer": 0, "byteOffset": len(TRI), "byteLength": len(UV)}],
+        buffers=[{"byteLength": len(data), "uri": b64(data)}]))
+    doc["materials"] = [material or {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+    doc["textures"] = [texture or {"source": 0}]
+    doc["images"] = [image or {"uri": b64(png(2, 2))}]
+    if sampler is not None:
+        doc["samplers"] = [sampler]
+        doc["textures"][0]["sampler"] = 0
+    doc.update(parts)
+    return json.dumps(doc)
+
+
+def png_uri(data):
+    import base64
+    return "data:image/png;base64," + base64.b64encode(data).decode()
+
+
+gl("texture_ok.gltf", textured(), "", code=0)
+gl("texture_png_huge_ihdr.gltf", textured(image={"uri": png_uri(SIG + ihdr(100000, 100000) + png(1, 1)[33:])}),
+   "images[0]: image is 100000x100000")
+gl("texture_png_too_many_pixels.gltf", textured(image={"uri": png_uri(SIG + ihdr(8192, 4096) + png(1, 1)[33:])}),
+   "images[0]: image is 8192x4096")
+gl("texture_png_corrupt.gltf", textured(image={"uri": png_uri(png(4, 4, idat=b"\x78\x9c" + b"\xff" * 40))}),
+   "images[0]: invalid PNG")
+gl("texture_png_truncated.gltf", textured(image={"uri": png_uri(png(4, 4)[:40])}), "images[0]")
+gl("texture_not_an_image.gltf", textured(image={"uri": png_uri(b"GIF89a not a texture")}),
+   "images[0]: unsupported image format")
+gl("texture_jpeg_huge.gltf",
+   textured(image={"uri": png_uri(b"\xff\xd8\xff\xc0\x00\x11\x08\xff\xff\xff\xff\x03" + b"\x00" * 9 + b"\xff\xd9")}),
+   "images[0]: image is 65535x65535")
+gl("texture_jpeg_no_frame.gltf", textured(image={"uri": png_uri(b"\xff\xd8\xff\xd9")}),
+   "images[0]: invalid JPEG")
+gl("texture_missing_file.gltf", textured(image={"uri": "no_such_texture.png"}),
+   "images[0]: cannot open \"no_such_texture.png\"")
+gl("texture_image_view_past_buffer.gltf",
+   textured(image={"bufferView": 2, "mimeType": "image/png"},
+            bufferViews=[{"buffer": 0, "byteLength": len(TRI)},
+                         {"buffer": 0, "byteOffset": len(TRI), "byteLength": len(UV)},
+                         {"buffer": 0, "byteOffset": 40, "byteLength": 100000}]),
+   "images[0]")
+gl("texture_index_missing.gltf",
+   textured(material={"pbrMetallicRoughness": {"baseColorTexture": {"index": 7}}}),
+   "materials[0].pbrMetallicRoughness.baseColorTexture.index: texture 7 does not exist")
+gl("texture_source_missing.gltf", textured(texture={"source": 3}), "textures[0].source: image 3 does not exist")
+gl("texture_sampler_wrap_bad.gltf", textured(sampler={"wrapS": 1234}), "samplers[0].wrapS")
+gl("texture_sampler_filter_bad.gltf", textured(sampler={"minFilter": 1}), "samplers[0].minFilter")
+gl("texture_texcoord_vec3.gltf",
+   textured(uv={"bufferView": 1, "componentType": 5126, "count": 2, "type": "VEC3"}),
+   "attributes.TEXCOORD_0")
+gl("texture_texcoord_not_normalized.gltf",
+   textured(uv={"bufferView": 1, "componentType": 5121, "count": 3, "type": "VEC2"}),
+   "TEXCOORD_0")
+gl("texture_transform_nan_string.gltf",
+   textured(material={"pbrMetallicRoughness": {"baseColorTexture": {
+       "index": 0, "extensions": {"KHR_texture_transform": {"offset": [0, "x"]}}}}}),
+   "KHR_texture_transform.offset")
+gl("material_alpha_mode_bad.gltf", textured(material={"alphaMode": "SOMETIMES"}), "materials[0].alphaMode")
+gl("material_blend_warns.gltf", textured(material={"alphaMode": "BLEND", "name": "glass"}),
+   "alphaMode BLEND is drawn opaque", code=0)
+
 # ---- PFM ---------------------------------------------------------------------------------------
 
 F = "pfm/"

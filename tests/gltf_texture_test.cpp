@@ -6,6 +6,7 @@
 #include "io/model.h"
 #include "io/model_scene.h"
 #include "model/texturing.h"
+#include "render/resource_budget.h"
 #include "render/texture_mips.h"
 #include "scene/world.h"
 #include "truth/ground_truth.h"
@@ -187,6 +188,22 @@ TEST(TextureMips, LevelsHalveDownToOnePixelAndAverageSrgbInLinearLight) {
     EXPECT_EQ(levels[1].rgba[4], 255);
     im.srgb = false;
     EXPECT_EQ(build_mips(im)[1].rgba[0], 128); // (255 + 255 + 0 + 0) / 4 = 127.5 -> 128
+}
+
+TEST(TextureBudget, FrameEstimateCountsTexturesWithTheirMipLevels) {
+    TextureImage big;
+    big.width = big.height = 1024;
+    big.rgba.assign(size_t(1024) * 1024 * 4, 255);
+    Scene s = quad_scene(big, nearest());
+    WorldMesh w = build_world(s);
+    Result<FrameData> d = build_frame_data(s, w);
+    ASSERT_TRUE(d.ok());
+    const FrameFootprint f = estimate_frame(s, *d, false);
+    // Level 0 is 4 MiB; the chain 1024 + 512 + ... + 1 squared is under 4/3 of it.
+    EXPECT_GE(f.textures, uint64_t(4) << 20);
+    EXPECT_LE(f.textures, (uint64_t(4) << 20) * 4 / 3 + 1024);
+    EXPECT_EQ(f.largest_texture, f.textures);
+    EXPECT_GE(f.device_bytes(), f.color + f.depth + f.textures);
 }
 
 // ---- GPU: where the texels land --------------------------------------------------------------

@@ -21,7 +21,15 @@ FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool fl
         (data.flat_indices.size() + data.gouraud_indices.size() + data.phong_indices.size()) * sizeof(uint32_t);
     f.meshes = vertex_bytes + index_bytes;
     f.largest_buffer = std::max(vertex_bytes, index_bytes);
-    f.other = data.lights.size() * sizeof(gpu::GlintLight) + data.materials.size() * sizeof(gpu::GlintMaterial);
+    f.other = data.lights.size() * sizeof(gpu::GlintLight) + data.materials.size() * sizeof(gpu::GlintMaterial) +
+              data.surfaces.size() * sizeof(gpu::GlintSurface) +
+              (data.uvs.size() + data.flat_uvs.size()) * sizeof(gpu::VertexUv);
+    for (const TextureImage& im : scene.images) {
+        const uint64_t level0 = uint64_t(std::max(im.width, 0)) * uint64_t(std::max(im.height, 0)) * 4;
+        const uint64_t with_mips = level0 + level0 / 3 + 4 * 64; // the chain's sum, with rounding room
+        f.textures += with_mips;
+        f.largest_texture = std::max(f.largest_texture, with_mips);
+    }
     const uint64_t lights = std::max<uint64_t>(data.forms.counts.total(), 1);
     // Per mode present: Phong at most every sample, Gouraud every vertex, flat one per triangle.
     bool uses[3] = {false, false, false};
@@ -73,7 +81,8 @@ Status check_frame_budget(const Scene& scene, const FrameFootprint& f, const Dev
                                                           {f.color, "colour target"},
                                                           {f.depth, "depth target"},
                                                           {f.readback, "readback buffer"},
-                                                          {f.largest_buffer, "mesh buffer"}};
+                                                          {f.largest_buffer, "mesh buffer"},
+                                                          {f.largest_texture, "texture"}};
         for (const auto& [bytes, what] : parts) {
             if (bytes <= single) continue;
             return input_error(source + ": the frame is too large: rendering " + size + " needs a " +
@@ -86,6 +95,7 @@ Status check_frame_budget(const Scene& scene, const FrameFootprint& f, const Dev
         if (f.msaa_color) parts += ", multisampled colour " + format_bytes(f.msaa_color);
         parts += ", depth " + format_bytes(f.depth) + ", readback " + format_bytes(f.readback) + ", meshes " +
                  format_bytes(f.meshes);
+        if (f.textures) parts += ", textures " + format_bytes(f.textures);
         return input_error(source + ": the frame is too large: rendering " + size + " needs " +
                            format_bytes(f.device_bytes()) + " of device memory (" + parts + "), at most " +
                            format_bytes(max_frame_device_bytes) + "; reduce the image size, msaa or tessellation");

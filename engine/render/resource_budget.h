@@ -40,10 +40,12 @@ struct FrameFootprint {
     uint64_t readback = 0;   // host-visible copy of the colour target
     uint64_t meshes = 0;     // vertex and index buffers
     uint64_t largest_buffer = 0; // the larger of the vertex and the index buffer
-    uint64_t other = 0;      // lights, materials
+    uint64_t other = 0;      // lights, materials, surfaces, texture coordinates
+    uint64_t textures = 0;   // texture images with their mip levels (at most 4/3 of level 0)
+    uint64_t largest_texture = 0;
     uint64_t light_evaluations = 0;
 
-    uint64_t device_bytes() const { return color + msaa_color + depth + readback + meshes + other; }
+    uint64_t device_bytes() const { return color + msaa_color + depth + readback + meshes + other + textures; }
 };
 
 FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool float_target);

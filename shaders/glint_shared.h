@@ -91,8 +91,9 @@ GLINT_CONST uint GLINT_SC_LIGHT_CAPACITY = 9u;    // the uniform buffer's array 
 GLINT_CONST uint GLINT_SC_RANGE_MASK = 10u;       // bit i: light i has a range window (i < 32)
 GLINT_CONST uint GLINT_SC_SMOOTH_MASK = 11u;      // bit i: light i is a smooth (KHR) spot (i < 32)
 GLINT_CONST uint GLINT_SC_TINTED = 12u;           // 1: vertex colours tint ka and kd (0: all white)
-// 1: the scene's materials have textures, alpha masks or their own sides (glTF); 0: none of
-// that code runs (the texture and surface bindings are still declared, and bound to defaults).
+// 1: the drawn materials have textures or alpha masks, or differ in their sides (glTF); 0: none
+// of that code runs (the texture and surface bindings are still declared, and bound to defaults).
+// Sides that all drawn materials share are pipeline state (culling, GLINT_SC_TWO_SIDED).
 GLINT_CONST uint GLINT_SC_SURFACE = 13u;
 GLINT_CONST uint GLINT_SC_MASKED_LIGHTS = 32u;    // lights past this index are classified at run time
 

@@ -351,6 +351,44 @@ TEST(GltfTextureGpu, DoubleSidedDecidesCullingAndTwoSidedLightingPerMaterial) {
     }
 }
 
+TEST(GltfTextureGpu, MaterialsWithDifferentSidesInOneSceneEachKeepTheirOwn) {
+    auto r = test::make_renderer();
+    ASSERT_TRUE(r);
+    for (Shading mode : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        // Two back-facing half quads: the left one single-sided (culled), the right two-sided (lit
+        // through its flipped normal). A mix cannot be one pipeline state: the per-fragment rule.
+        Scene s = quad_scene(image_of(1, 1, {white}), nearest(), false);
+        set_scene_shading(s, mode);
+        s.render.background = dvec3(0, 0, 1);
+        s.images.clear();
+        s.textures.clear();
+        Material m = s.materials[0];
+        m.emissive_texture.reset();
+        m.ke = dvec3(0.0);
+        m.kd = dvec3(0.8);
+        m.double_sided = false;
+        s.materials = {m, m};
+        s.materials[1].double_sided = true;
+        auto half = [](double x0, double x1) {
+            auto mesh = std::make_shared<Mesh>();
+            mesh->positions = {{x0, -1, 0}, {x1, -1, 0}, {x1, 1, 0}, {x0, 1, 0}};
+            mesh->normals.assign(4, dvec3(0, 0, -1));
+            mesh->add_face({0, 3, 2, 1});
+            return MeshShape{mesh, "half"};
+        };
+        s.objects.resize(2);
+        s.objects[0].shape = half(-1, 0);
+        s.objects[1].shape = half(0, 1);
+        s.objects[1].material = 1;
+        s.lights.push_back(Light{});
+        s.lights.back().position = {0, 0, 3};
+        const Image8 im = render8(*r, s);
+        EXPECT_EQ(pixel(im, 8, 16), blue) << "single-sided half, mode " << int(mode);
+        EXPECT_GT(im.at(24, 16)[0], 150) << "two-sided half, mode " << int(mode);
+        EXPECT_EQ(r->stats().pipelines_used, 1u);
+    }
+}
+
 // ---- GPU against its CPU twin ----------------------------------------------------------------
 
 TEST(GltfTextureGpu, TexturedFrameMatchesItsCpuTwinInEveryMode) {

@@ -105,7 +105,22 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
     for (const Material& m : scene.materials) {
         d.materials.push_back(pack_material(m));
         d.surfaces.push_back(pack_surface(m));
+    }
+    // Per-fragment inputs only where a drawn material has them. Sides: when every drawn material
+    // treats back faces alike (glTF files usually: all single-sided), that is pipeline state
+    // (culling, or the two-sided constant) and the shaders stay as they are; only a mix needs
+    // the per-fragment rule.
+    bool sides[3] = {false, false, false}; // indexed by BackFace
+    for (const Object& o : scene.objects) {
+        const Material& m = scene.materials[o.material];
         d.forms.surface = d.forms.surface || material_has_surface_inputs(m);
+        sides[int(back_face(scene.render, m))] = true;
+    }
+    const int kinds = int(sides[0]) + int(sides[1]) + int(sides[2]);
+    if (kinds > 1) d.forms.surface = true;
+    else if (kinds == 1) {
+        d.forms.cull_back = sides[int(BackFace::culled)];
+        d.forms.all_two_sided = sides[int(BackFace::flipped)];
     }
     const bool uvs = d.forms.surface;
     auto uv_of = [&](uint32_t v) {

@@ -224,6 +224,7 @@ struct Renderer::Impl {
         d.color_format = color_format(k);
         d.depth_format = kDepthFormat;
         d.samples = k.msaa4 ? VK_SAMPLE_COUNT_4_BIT : VK_SAMPLE_COUNT_1_BIT;
+        d.cull_back = k.cull_back;
         VkPipeline p = vk::create_graphics_pipeline(*ctx, cache->handle(), d);
         pipelines.emplace(k, p);
         *created = true;
@@ -452,6 +453,8 @@ struct Renderer::Impl {
                                    ? light_forms(packed_sets[k], count_kinds(punctual_sets[k]), fd.forms.tinted)
                                    : fd.forms;
             forms.surface = fd.forms.surface;
+            forms.cull_back = fd.forms.cull_back;
+            forms.all_two_sided = fd.forms.all_two_sided;
             key = make_variant_key(r, sh, forms, t == Target::rgba32f, lights_in_uniform);
             bool c = false;
             it->second = pipeline_for(key, &c);

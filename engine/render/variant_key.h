@@ -12,7 +12,8 @@
 //   bit   9    msaa 4x
 //   bit  10    tinted          the scene has vertex colours other than white
 //   bit  11    lights uniform  lights read from the uniform buffer (they fit in it)
-//   bit  12    surface         materials have textures, alpha masks or their own sides (glTF)
+//   bit  12    surface         materials have textures or alpha masks, or sides that differ (glTF)
+//   bit  13    cull back       every drawn material culls back faces (glTF doubleSided false)
 //   bits 16-27 directional light count   (at most 4095)
 //   bits 28-43 point light count, area samples included (at most 65535)
 //   bits 44-55 spot light count          (at most 4095)
@@ -46,6 +47,7 @@ struct VariantKey {
     bool tinted = true;
     bool lights_in_uniform = false;
     bool surface = false;
+    bool cull_back = false;
     PunctualCounts counts;
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
@@ -54,7 +56,7 @@ struct VariantKey {
         return uint64_t(shading) | uint64_t(blinn) << 2 | uint64_t(infinite_viewer) << 3 |
                uint64_t(two_sided) << 4 | uint64_t(specular) << 5 | uint64_t(clamp_vertex) << 6 |
                uint64_t(float_target) << 7 | uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 | uint64_t(tinted) << 10 |
-               uint64_t(lights_in_uniform) << 11 | uint64_t(surface) << 12 | uint64_t(counts.directional & 0xfff) << 16 |
+               uint64_t(lights_in_uniform) << 11 | uint64_t(surface) << 12 | uint64_t(cull_back) << 13 | uint64_t(counts.directional & 0xfff) << 16 |
                uint64_t(counts.point & 0xffff) << 28 | uint64_t(counts.spot & 0xfff) << 44;
     }
     uint64_t forms() const { return uint64_t(range_mask) | uint64_t(smooth_mask) << 32; }
@@ -77,7 +79,9 @@ struct SceneForms {
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
     bool tinted = true;
-    bool surface = false; // some material has surface inputs (material_has_surface_inputs)
+    bool surface = false;       // per-fragment material inputs: textures, masks, or sides that differ
+    bool cull_back = false;     // every drawn material culls its back faces (pipeline state)
+    bool all_two_sided = false; // every drawn material is two-sided (as render.two_sided)
 };
 
 // lights_in_uniform: the renderer decides, from the light count and the device's uniform limit.
@@ -88,7 +92,7 @@ inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, con
     k.shading = shading;
     k.blinn = r.specular == SpecularModel::blinn;
     k.infinite_viewer = r.viewer == Viewer::infinite;
-    k.two_sided = r.two_sided;
+    k.two_sided = r.two_sided || forms.all_two_sided;
     k.specular = shading == Shading::gouraud ? r.gouraud_specular : true;
     k.clamp_vertex = shading == Shading::gouraud && r.clamp_vertex_colors;
     k.float_target = float_target;
@@ -96,6 +100,7 @@ inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, con
     k.msaa4 = r.msaa == 4;
     k.tinted = forms.tinted;
     k.surface = forms.surface;
+    k.cull_back = forms.cull_back;
     k.lights_in_uniform = lights_in_uniform;
     k.counts = forms.counts;
     k.range_mask = forms.range_mask;

@@ -237,7 +237,7 @@ SurfaceHit ExactScene::intersect(const Ray& ray) const {
         // Holes (culled back faces, masked texels): the ray goes on.
         for (; h.hit(); h = m->bvh->intersect(ray, h.t, best.t)) {
             const Material& mat = scene_->materials[w.materials[w.triangles[3 * h.triangle]]];
-            if (!material_has_surface_inputs(mat)) break;
+            if (!material_has_surface_inputs(mat) && back_face(scene_->render, mat) != BackFace::culled) break;
             uint32_t i0 = w.triangles[3 * h.triangle], i1 = w.triangles[3 * h.triangle + 1], i2 = w.triangles[3 * h.triangle + 2];
             double b0 = 1 - h.b1 - h.b2;
             dvec3 ng = glm::cross(w.positions[i1] - w.positions[i0], w.positions[i2] - w.positions[i0]);

@@ -33,9 +33,10 @@ struct GraphicsPipelineDesc {
     VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     bool last_vertex_provoking = false; // unused by glint's own variants (flat data is per vertex)
+    bool cull_back = false;             // glTF single-sided materials; otherwise nothing is culled
 };
 
-// Dynamic rendering, triangle lists, no culling (back faces are drawn, lit per two_sided),
+// Dynamic rendering, triangle lists, no culling unless cull_back (back faces are drawn, lit per two_sided),
 // depth test LESS, dynamic viewport and scissor.
 VkPipeline create_graphics_pipeline(const Context& ctx, VkPipelineCache cache, const GraphicsPipelineDesc& desc);
 VkPipeline create_compute_pipeline(const Context& ctx, VkPipelineCache cache, VkShaderModule module,

@@ -228,9 +228,11 @@ struct Scene {
     std::vector<Texture> textures;    // image + sampler, referenced by materials
 };
 
-// Whether a material needs the texture / alpha / sidedness path (a scene without any pays nothing).
+// Whether a material has per-fragment inputs: a texture or an alpha mask (a scene without any
+// pays nothing for them). Sidedness is per material too, but when every drawn material agrees it
+// is a pipeline state instead (render/frame_data.cpp).
 inline bool material_has_surface_inputs(const Material& m) {
-    return m.base_color_texture || m.emissive_texture || m.alpha_mode == AlphaMode::mask || m.double_sided;
+    return m.base_color_texture || m.emissive_texture || m.alpha_mode == AlphaMode::mask;
 }
 
 // One shading for the whole scene, overriding the objects' own (what CLI flags and overrides do).

@@ -12,4 +12,5 @@ glint_add_shaders(TARGET glint_shaders
     ${CMAKE_CURRENT_SOURCE_DIR}/tone_map.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/output_transform.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/shade_scene.glsl
-    ${CMAKE_CURRENT_SOURCE_DIR}/mesh_vertex.glsl)
+    ${CMAKE_CURRENT_SOURCE_DIR}/mesh_vertex.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/surface_color.glsl)

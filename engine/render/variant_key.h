@@ -14,9 +14,11 @@
 //   bit  11    lights uniform  lights read from the uniform buffer (they fit in it)
 //   bit  12    hdr             no clamp to [0,1] (float target only)
 //   bits 13-14 tone map        GLINT_TONE_MAP_*: 0 none, 1 khr-pbr-neutral, 2 aces (3 is invalid)
+//   bit  15    surface         materials have textures or alpha masks, or sides that differ (glTF)
 //   bits 16-27 directional light count   (at most 4095)
 //   bits 28-43 point light count, area samples included (at most 65535)
 //   bits 44-55 spot light count          (at most 4095)
+//   bit  56    cull back       every drawn material culls back faces (glTF doubleSided false)
 // forms() (word 1): the light forms of the first GLINT_SC_MASKED_LIGHTS lights,
 //   bits  0-31 range mask      light i has a glTF range window
 //   bits 32-63 smooth mask     light i is a smooth (KHR) spot
@@ -53,6 +55,8 @@ struct VariantKey {
     bool hdr = false;
     ToneMap tone_map = ToneMap::none;
     uint32_t exposure_bits = 0x3f800000u; // 1.0f
+    bool surface = false;
+    bool cull_back = false;
     PunctualCounts counts;
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
@@ -62,8 +66,8 @@ struct VariantKey {
                uint64_t(two_sided) << 4 | uint64_t(specular) << 5 | uint64_t(clamp_vertex) << 6 |
                uint64_t(float_target) << 7 | uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 | uint64_t(tinted) << 10 |
                uint64_t(lights_in_uniform) << 11 | uint64_t(hdr) << 12 | uint64_t(tone_map) << 13 |
-               uint64_t(counts.directional & 0xfff) << 16 |
-               uint64_t(counts.point & 0xffff) << 28 | uint64_t(counts.spot & 0xfff) << 44;
+               uint64_t(surface) << 15 | uint64_t(counts.directional & 0xfff) << 16 |
+               uint64_t(counts.point & 0xffff) << 28 | uint64_t(counts.spot & 0xfff) << 44 | uint64_t(cull_back) << 56;
     }
     uint64_t forms() const { return uint64_t(range_mask) | uint64_t(smooth_mask) << 32; }
     bool operator==(const VariantKey& o) const {
@@ -88,6 +92,9 @@ struct SceneForms {
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
     bool tinted = true;
+    bool surface = false;       // per-fragment material inputs: textures, masks, or sides that differ
+    bool cull_back = false;     // every drawn material culls its back faces (pipeline state)
+    bool all_two_sided = false; // every drawn material is two-sided (as render.two_sided)
 };
 
 // lights_in_uniform: the renderer decides, from the light count and the device's uniform limit.
@@ -99,13 +106,15 @@ inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, con
     k.shading = shading;
     k.blinn = r.specular == SpecularModel::blinn;
     k.infinite_viewer = r.viewer == Viewer::infinite;
-    k.two_sided = r.two_sided;
+    k.two_sided = r.two_sided || forms.all_two_sided;
     k.specular = shading == Shading::gouraud ? r.gouraud_specular : true;
     k.clamp_vertex = shading == Shading::gouraud && r.clamp_vertex_colors;
     k.float_target = float_target;
     k.srgb = !float_target && r.srgb;
     k.msaa4 = r.msaa == 4;
     k.tinted = forms.tinted;
+    k.surface = forms.surface;
+    k.cull_back = forms.cull_back;
     k.lights_in_uniform = lights_in_uniform;
     k.hdr = float_target && hdr;
     k.tone_map = r.tone_map;

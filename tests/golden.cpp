@@ -59,7 +59,7 @@ Status promote(const Image8& actual, const fs::path& golden, const fs::path& sid
     fs::path sidecar = fs::path(GLINT_SOURCE_DIR) / "tests" / "golden" / (name + ".json");
     fs::path out_dir = fs::path(GLINT_BINARY_DIR) / "test-output" / "golden";
     fs::path actual_path = out_dir / (name + ".actual.png");
-    // A name may hold a subfolder ("gltf/golden.x.y"): goldens outside the lecture suite's folder.
+    // A name may hold a subfolder ("gltf_lights/golden.x.y"): goldens outside the lecture suite's folder.
     fs::create_directories(actual_path.parent_path());
     (void)write_png(actual_path, actual);
 

@@ -4,7 +4,7 @@
 //
 // - The golden is tests/golden/<name>.png, with a sidecar <name>.json recording the Mesa version,
 //   CPU and LP_NATIVE_VECTOR_WIDTH that made it. A name may start with a subfolder
-//   ("gltf/golden.LightsPoint.khr-pbr-neutral"): tests/golden itself holds only the lecture
+//   ("gltf_lights/golden.LightsPoint.khr-pbr-neutral"): tests/golden itself holds only the lecture
 //   suite's goldens (glint check reports any other PNG there as an orphan).
 // - The actual image is always written to <build>/test-output/golden/<name>.actual.png, and on a
 //   mismatch a heat map to <name>.diff.png, for a person to look at.

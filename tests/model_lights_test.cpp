@@ -75,7 +75,7 @@ TEST(ModelLights, LightsPointAndLightsSpotMatchTheirGoldens) {
         Scene s = lights_model(name, 256);
         auto img = r->render(s);
         ASSERT_TRUE(img.ok()) << img.error().message;
-        EXPECT_IMAGE_MATCHES(*img, std::string("gltf/golden.") + name + ".khr-pbr-neutral", golden_policy());
+        EXPECT_IMAGE_MATCHES(*img, std::string("gltf_lights/golden.") + name + ".khr-pbr-neutral", golden_policy());
     }
     EXPECT_EQ(r->validation_messages(), 0u);
 }

@@ -53,15 +53,16 @@ struct Args {
     glint::Shading shading = glint::Shading::gouraud;
     int width = 512;
     int height = 512;
-    int frames = 20;     // warm frames timed after one untimed first frame
-    std::string out;     // PNG of the last frame; empty: none
-    bool once = false;   // load, render one frame, write --out, exit (the harness times the process)
+    int frames = 20;   // warm frames timed after one untimed first frame
+    std::string out;   // PNG of the last frame; empty: none
+    bool once = false; // load, render one frame, write --out, exit (the harness times the process)
     bool compat_check = false;
 };
 
 [[noreturn]] inline void usage_error(const char* program, const std::string& message) {
-    std::fprintf(stderr, "%s: %s\nusage: %s SCENE.json --shading flat|gouraud|phong --size WxH --frames N "
-                         "[--out OUT.png] [--once] [--compat-check]\n",
+    std::fprintf(stderr,
+                 "%s: %s\nusage: %s SCENE.json --shading flat|gouraud|phong --size WxH --frames N "
+                 "[--out OUT.png] [--once] [--compat-check]\n",
                  program, message.c_str(), program);
     std::exit(2);
 }
@@ -91,7 +92,8 @@ inline Args parse_args(int argc, char** argv) {
         } else if (arg == "--frames") {
             std::string v = value(i);
             a.frames = std::atoi(v.c_str());
-            if (a.frames < 1 || a.frames > 100000) usage_error(program, "--frames: expected 1..100000, got '" + v + "'");
+            if (a.frames < 1 || a.frames > 100000)
+                usage_error(program, "--frames: expected 1..100000, got '" + v + "'");
         } else if (arg == "--out") {
             a.out = value(i);
         } else if (arg == "--once") {
@@ -135,16 +137,16 @@ inline double median(std::vector<double> v) {
 
 struct FrameReport {
     const char* program = "";
-    std::string device;         // GL_RENDERER or the Vulkan device name
+    std::string device;           // GL_RENDERER or the Vulkan device name
     std::vector<double> frame_ms; // warm frames
     double cpu_ms_per_frame = 0;  // process CPU time over the warm frames / their count
     int passes = 1;
-    unsigned lights = 0;        // punctual lights (area lights expanded)
+    unsigned lights = 0; // punctual lights (area lights expanded)
     unsigned triangles = 0;
-    double load_ms = 0;         // scene file + world mesh
-    double context_ms = 0;      // OSMesa context / Vulkan instance + device
-    double prepare_ms = 0;      // upload (and glint's pipeline build)
-    double first_frame_ms = 0;  // first draw incl. readback (pays shader JIT on llvmpipe/lavapipe)
+    double load_ms = 0;        // scene file + world mesh
+    double context_ms = 0;     // OSMesa context / Vulkan instance + device
+    double prepare_ms = 0;     // upload (and glint's pipeline build)
+    double first_frame_ms = 0; // first draw incl. readback (pays shader JIT on llvmpipe/lavapipe)
 };
 
 // One line: {"program", "device", "shading", "width", "height", "frames", "median_ms", "min_ms", "cpu_ms",
@@ -152,13 +154,14 @@ struct FrameReport {
 // "first_frame_ms"}}.
 inline void print_frame_json(const Args& a, const FrameReport& r) {
     double mn = r.frame_ms.empty() ? 0 : *std::min_element(r.frame_ms.begin(), r.frame_ms.end());
-    std::printf("{\"program\": \"%s\", \"device\": \"%s\", \"scene\": \"%s\", \"shading\": \"%s\", \"width\": %d, "
-                "\"height\": %d, \"frames\": %zu, \"median_ms\": %.4f, \"min_ms\": %.4f, \"cpu_ms\": %.4f, \"passes\": %d, "
-                "\"lights\": %u, \"triangles\": %u, \"startup\": {\"load_ms\": %.3f, \"context_ms\": %.3f, "
-                "\"prepare_ms\": %.3f, \"first_frame_ms\": %.3f}}\n",
-                r.program, r.device.c_str(), a.scene.c_str(), shading_name(a.shading), a.width, a.height,
-                r.frame_ms.size(), median(r.frame_ms), mn, r.cpu_ms_per_frame, r.passes, r.lights, r.triangles, r.load_ms, r.context_ms,
-                r.prepare_ms, r.first_frame_ms);
+    std::printf(
+        "{\"program\": \"%s\", \"device\": \"%s\", \"scene\": \"%s\", \"shading\": \"%s\", \"width\": %d, "
+        "\"height\": %d, \"frames\": %zu, \"median_ms\": %.4f, \"min_ms\": %.4f, \"cpu_ms\": %.4f, \"passes\": %d, "
+        "\"lights\": %u, \"triangles\": %u, \"startup\": {\"load_ms\": %.3f, \"context_ms\": %.3f, "
+        "\"prepare_ms\": %.3f, \"first_frame_ms\": %.3f}}\n",
+        r.program, r.device.c_str(), a.scene.c_str(), shading_name(a.shading), a.width, a.height, r.frame_ms.size(),
+        median(r.frame_ms), mn, r.cpu_ms_per_frame, r.passes, r.lights, r.triangles, r.load_ms, r.context_ms,
+        r.prepare_ms, r.first_frame_ms);
     std::fflush(stdout);
 }
 

@@ -35,8 +35,8 @@ const std::pair<glint::ImageF, glint::ImageF>& pair_of(int side) {
 
 void set_counters(benchmark::State& state, int side) {
     state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(side) * side * 4 * 4 * 2);
-    state.counters["Mpix/s"] = benchmark::Counter(double(side) * side * double(state.iterations()) / 1e6,
-                                                  benchmark::Counter::kIsRate);
+    state.counters["Mpix/s"] =
+        benchmark::Counter(double(side) * side * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
 }
 
 void BM_Metrics(benchmark::State& state) {

@@ -37,15 +37,18 @@ void main() {
 // offset in u_smooth[i]), u_spot_exp[i], u_range[i], u_amb[i], u_dif[i], u_spec[i] (material x
 // light products). glTF lights (KHR_lights_punctual: range window, smooth cone) are written as a
 // glTF viewer's GLSL writes them.
-inline std::string gl2_fragment_source(const std::vector<glint::PunctualLight>& lights, const glint::RenderSettings& r) {
+inline std::string gl2_fragment_source(const std::vector<glint::PunctualLight>& lights,
+                                       const glint::RenderSettings& r) {
     bool blinn = r.specular == glint::SpecularModel::blinn;
     bool local = r.viewer == glint::Viewer::local;
     std::string n = std::to_string(std::max<size_t>(lights.size(), 1));
     std::string s = "#version 120\nvarying vec3 v_position;\nvarying vec3 v_normal;\n"
                     "uniform vec3 u_eye, u_view_dir, u_scene_color;\nuniform float u_shininess;\n"
-                    "uniform vec3 u_pos[" + n + "], u_att[" + n + "], u_amb[" + n + "], u_dif[" + n + "], u_spec[" + n +
-                    "];\nuniform vec4 u_spot[" + n + "];\nuniform vec2 u_smooth[" + n + "];\nuniform float u_spot_exp[" + n +
-                    "], u_range[" + n + "];\n"
+                    "uniform vec3 u_pos[" +
+                    n + "], u_att[" + n + "], u_amb[" + n + "], u_dif[" + n + "], u_spec[" + n +
+                    "];\nuniform vec4 u_spot[" + n + "];\nuniform vec2 u_smooth[" + n +
+                    "];\nuniform float u_spot_exp[" + n + "], u_range[" + n +
+                    "];\n"
                     "vec3 light(int i, vec3 L, float att, vec3 N, vec3 V) {\n"
                     "    float ndl = dot(N, L);\n"
                     "    vec3 c = u_amb[i] + u_dif[i] * max(ndl, 0.0);\n"
@@ -68,16 +71,19 @@ inline std::string gl2_fragment_source(const std::vector<glint::PunctualLight>& 
             s += "    c += light(" + k + ", -u_pos[" + k + "], 1.0, N, V);\n";
             continue;
         }
-        s += "    d = u_pos[" + k + "] - v_position; D = length(d); L = d / D;\n"
-             "    att = 1.0 / (u_att[" + k + "].x + u_att[" + k + "].y * D + u_att[" + k + "].z * D * D);\n";
+        s += "    d = u_pos[" + k +
+             "] - v_position; D = length(d); L = d / D;\n"
+             "    att = 1.0 / (u_att[" +
+             k + "].x + u_att[" + k + "].y * D + u_att[" + k + "].z * D * D);\n";
         if (l.range > 0)
-            s += "    { float r = D / u_range[" + k + "]; float w = clamp(1.0 - r * r * r * r, 0.0, 1.0); att *= w * w; }\n";
+            s += "    { float r = D / u_range[" + k +
+                 "]; float w = clamp(1.0 - r * r * r * r, 0.0, 1.0); att *= w * w; }\n";
         if (l.kind == glint::PunctualKind::spot && l.spot_form == glint::SpotForm::smooth) {
             s += "    { float t = clamp(dot(-L, u_spot[" + k + "].xyz) * u_smooth[" + k + "].x + u_smooth[" + k +
                  "].y, 0.0, 1.0); att *= t * t; }\n";
         } else if (l.kind == glint::PunctualKind::spot) {
-            s += "    { float cd = dot(-L, u_spot[" + k + "].xyz); att *= cd >= u_spot[" + k + "].w ? pow(max(cd, 0.0), u_spot_exp[" +
-                 k + "]) : 0.0; }\n";
+            s += "    { float cd = dot(-L, u_spot[" + k + "].xyz); att *= cd >= u_spot[" + k +
+                 "].w ? pow(max(cd, 0.0), u_spot_exp[" + k + "]) : 0.0; }\n";
         }
         s += "    c += light(" + k + ", L, att, N, V);\n";
     }

@@ -26,10 +26,12 @@ int fail(const glint::Error& e) {
 
 int main(int argc, char** argv) {
     auto t_start = bench::Clock::now();
-    if (!bench::default_heap()) glint::keep_heap_resident(); // as the glint CLI does, and as the peer does for Mesa's buffers
+    if (!bench::default_heap())
+        glint::keep_heap_resident(); // as the glint CLI does, and as the peer does for Mesa's buffers
     bench::Args args = bench::parse_args(argc, argv);
-    if (args.once || args.compat_check) bench::usage_error(kProgram, "--once and --compat-check are the peer's; "
-                                                                     "time `glint render` for start-to-PNG");
+    if (args.once || args.compat_check)
+        bench::usage_error(kProgram, "--once and --compat-check are the peer's; "
+                                     "time `glint render` for start-to-PNG");
     glint::Scene scene = bench::load_scene_or_exit(kProgram, args);
     auto t_loaded = bench::Clock::now();
 

@@ -59,13 +59,13 @@ constexpr double kGlMaxExponent = 128.0;
 constexpr size_t kGlMinMaxLights = 8;
 
 // Everything in the scene that this GL program cannot draw the way glint's --compat gl does.
-std::vector<std::string> compat_differences(const glint::Scene& s, const glint::WorldMesh& w,
-                                            size_t punctual_count) {
+std::vector<std::string> compat_differences(const glint::Scene& s, const glint::WorldMesh& w, size_t punctual_count) {
     std::vector<std::string> d;
     const glint::RenderSettings& r = s.render;
     bool fixed_function = r.shading != glint::Shading::phong;
     if (r.shading == glint::Shading::gouraud && punctual_count > kGlMinMaxLights)
-        d.push_back(std::to_string(punctual_count) + " lights > GL_MAX_LIGHTS: drawn in additive passes, which "
+        d.push_back(std::to_string(punctual_count) +
+                    " lights > GL_MAX_LIGHTS: drawn in additive passes, which "
                     "clamp vertex colours per pass (brighter where a vertex's sum exceeds 1)");
     if (fixed_function && r.specular != glint::SpecularModel::blinn)
         d.push_back("specular phong: GL fixed-function has only Blinn (N.H)^n");
@@ -261,7 +261,8 @@ void setup_program(Peer& p) {
                     float(l.direction.z), float(l.cos_cutoff));
         glUniform1f(glGetUniformLocation(prog, ("u_spot_exp" + k).c_str()), float(l.exponent));
         glUniform1f(glGetUniformLocation(prog, ("u_range" + k).c_str()), float(l.range));
-        glUniform2f(glGetUniformLocation(prog, ("u_smooth" + k).c_str()), float(l.smooth_scale), float(l.smooth_offset));
+        glUniform2f(glGetUniformLocation(prog, ("u_smooth" + k).c_str()), float(l.smooth_scale),
+                    float(l.smooth_offset));
     }
 }
 
@@ -342,7 +343,8 @@ glint::Image8 to_image(const glint::Scene& s, const std::vector<uint8_t>& pixels
 
 int main(int argc, char** argv) {
     auto t_start = bench::Clock::now();
-    if (!bench::default_heap()) glint::keep_heap_resident(); // Mesa's per-draw vertex buffers stay mapped between frames
+    if (!bench::default_heap())
+        glint::keep_heap_resident(); // Mesa's per-draw vertex buffers stay mapped between frames
     bench::Args args = bench::parse_args(argc, argv);
     glint::Scene scene = bench::load_scene_or_exit(kProgram, args);
     glint::WorldMesh world = glint::build_world(scene);
@@ -354,8 +356,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> diffs = compat_differences(scene, world, p.lights.size());
     if (args.compat_check) {
         for (const std::string& d : diffs) std::printf("%s: %s: %s\n", kProgram, args.scene.c_str(), d.c_str());
-        if (diffs.empty()) std::printf("%s: %s: GL fixed-function draws this scene as glint --compat gl does\n",
-                                       kProgram, args.scene.c_str());
+        if (diffs.empty())
+            std::printf("%s: %s: GL fixed-function draws this scene as glint --compat gl does\n", kProgram,
+                        args.scene.c_str());
         return diffs.empty() ? 0 : 1;
     }
     for (const std::string& d : diffs) std::fprintf(stderr, "%s: warning: %s\n", kProgram, d.c_str());

@@ -81,8 +81,10 @@ int main(int argc, char** argv) {
     std::string out = "scaling";
     int frames = 5;
     for (int i = 1; i + 1 < argc; ++i) {
-        if (!std::strcmp(argv[i], "--out")) out = argv[++i];
-        else if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[++i]);
+        if (!std::strcmp(argv[i], "--out"))
+            out = argv[++i];
+        else if (!std::strcmp(argv[i], "--frames"))
+            frames = std::atoi(argv[++i]);
     }
     auto created = Renderer::create({});
     if (!created) {
@@ -92,11 +94,20 @@ int main(int argc, char** argv) {
     Renderer& r = **created;
     std::filesystem::create_directories(out);
     std::vector<Axis> axes = {
-        {"lights", "point lights", {1, 2, 4, 8, 16, 32, 64}, [](int n) { return base_scene(512, 64, n); },
+        {"lights",
+         "point lights",
+         {1, 2, 4, 8, 16, 32, 64},
+         [](int n) { return base_scene(512, 64, n); },
          [](int n) { return double(n); }},
-        {"triangles", "triangles", {32, 64, 128, 256, 512, 1024}, [](int seg) { return base_scene(512, seg, 4); },
+        {"triangles",
+         "triangles",
+         {32, 64, 128, 256, 512, 1024},
+         [](int seg) { return base_scene(512, seg, 4); },
          [](int seg) { return double(seg) * (seg / 2) * 2 - seg * 2.0; }},
-        {"pixels", "pixels", {256, 512, 1024, 2048}, [](int size) { return base_scene(size, 64, 4); },
+        {"pixels",
+         "pixels",
+         {256, 512, 1024, 2048},
+         [](int size) { return base_scene(size, 64, 4); },
          [](int size) { return double(size) * size; }},
     };
     const char* names[] = {"flat", "gouraud", "phong"};

@@ -32,9 +32,8 @@ struct NamedTarget {
     Target run;
 };
 inline constexpr NamedTarget kTargets[] = {
-    {"scene_json", scene_json}, {"gltf", gltf}, {"glb", glb},         {"obj", obj},
-    {"png", png},               {"pfm", pfm},   {"gallery", gallery}, {"args", args},
-    {"suite", suite},           {"exr", exr},
+    {"scene_json", scene_json}, {"gltf", gltf}, {"glb", glb},     {"obj", obj}, {"png", png}, {"pfm", pfm},
+    {"gallery", gallery},       {"args", args}, {"suite", suite}, {"exr", exr},
 };
 
 } // namespace glint::fuzz

@@ -47,6 +47,12 @@ install_missing() {
 install_missing recommends "the HTML report tests" chromium
 install_missing "the fuzz targets" clang-14
 install_missing "the CI recipe checks" python3-yaml shellcheck
+install_missing "the format check" clang-format-14
+
+phase "format"
+# The tree stays as .clang-format formats it (C++ only; shaders/ is GLSL).
+{ git ls-files '*.cpp' '*.h' 2>/dev/null || find engine tests bench fuzz \( -name '*.cpp' -o -name '*.h' \); } |
+  grep -v '^shaders/' | xargs clang-format-14 --dry-run -Werror
 
 phase "Release build"
 scripts/setup.sh build-ci -DGLINT_WERROR=ON

@@ -48,7 +48,8 @@ INSTANTIATE_TEST_SUITE_P(LectureScenes, AutoQuality,
                          [](const auto& param_info) {
                              std::string n = param_info.param;
                              n = n.substr(0, n.find('.'));
-                             for (char& c : n) if (c == '_') c = 'X';
+                             for (char& c : n)
+                                 if (c == '_') c = 'X';
                              return n;
                          });
 

@@ -55,7 +55,8 @@ TEST(BenchmarkCli, LightCullingFlagsChangeNoPixel) {
     auto dir = test::fresh_test_dir("benchmark_cli.");
     std::string scene = test::source_path("scenes/many_lights.json");
     auto on = test::run_cli("render " + scene + " -q --size 128x128 -o " + (dir / "on.png").string());
-    auto off = test::run_cli("render " + scene + " -q --size 128x128 --light-culling off -o " + (dir / "off.png").string());
+    auto off =
+        test::run_cli("render " + scene + " -q --size 128x128 --light-culling off -o " + (dir / "off.png").string());
     ASSERT_EQ(on.code, 0) << on.out;
     ASSERT_EQ(off.code, 0) << off.out;
     auto diff = test::run_cli("diff " + (dir / "off.png").string() + " " + (dir / "on.png").string() + " --fail 0");

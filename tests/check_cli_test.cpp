@@ -99,7 +99,9 @@ protected:
         return p;
     }
     // A developer's run: CI (set when this suite runs in CI) is removed for the child.
-    CliRun dev(const std::string& args) { return test::run_command("env -u CI " + std::string(GLINT_CLI_PATH) + " " + args + " 2>&1"); }
+    CliRun dev(const std::string& args) {
+        return test::run_command("env -u CI " + std::string(GLINT_CLI_PATH) + " " + args + " 2>&1");
+    }
 };
 
 TEST_F(CheckCli, ShardsPartitionTheLectureSuiteForEveryCount) {
@@ -112,7 +114,8 @@ TEST_F(CheckCli, ShardsPartitionTheLectureSuiteForEveryCount) {
     for (int n = 1; n <= 8; ++n) {
         std::multiset<std::string> seen;
         for (int k = 1; k <= n; ++k) {
-            CliRun part = run_cli("check " + kSuite + " --list --shard " + std::to_string(k) + "/" + std::to_string(n), false);
+            CliRun part =
+                run_cli("check " + kSuite + " --list --shard " + std::to_string(k) + "/" + std::to_string(n), false);
             ASSERT_EQ(part.code, 0) << part.out;
             const std::vector<std::string> got = lines_of(part.out);
             EXPECT_FALSE(got.empty()) << "shard " << k << "/" << n << " is empty";
@@ -125,7 +128,8 @@ TEST_F(CheckCli, ShardsPartitionTheLectureSuiteForEveryCount) {
 
 TEST_F(CheckCli, ShardFromKubernetesAndSlurmEnvironmentsMatchesTheFlag) {
     auto list = [&](const std::string& env, const std::string& flags) {
-        return test::run_command(env + " " + std::string(GLINT_CLI_PATH) + " check " + kSuite + " --list " + flags + " 2>&1");
+        return test::run_command(env + " " + std::string(GLINT_CLI_PATH) + " check " + kSuite + " --list " + flags +
+                                 " 2>&1");
     };
     const CliRun flag = list("", "--shard 2/3");
     ASSERT_EQ(flag.code, 0) << flag.out;
@@ -134,14 +138,16 @@ TEST_F(CheckCli, ShardFromKubernetesAndSlurmEnvironmentsMatchesTheFlag) {
     EXPECT_EQ(k8s.out, flag.out) << "JOB_COMPLETION_INDEX is 0-based";
     const CliRun k8s_env = list("env -u SLURM_ARRAY_TASK_ID JOB_COMPLETION_INDEX=1 GLINT_SHARD_COUNT=3", "--shard env");
     EXPECT_EQ(k8s_env.out, flag.out);
-    const CliRun slurm = list("env -u JOB_COMPLETION_INDEX SLURM_ARRAY_TASK_ID=6 SLURM_ARRAY_TASK_MIN=5 SLURM_ARRAY_TASK_COUNT=3",
-                              "--shard env");
+    const CliRun slurm =
+        list("env -u JOB_COMPLETION_INDEX SLURM_ARRAY_TASK_ID=6 SLURM_ARRAY_TASK_MIN=5 SLURM_ARRAY_TASK_COUNT=3",
+             "--shard env");
     EXPECT_EQ(slurm.code, 0) << slurm.out;
     EXPECT_EQ(slurm.out, flag.out) << "task 6 of an array starting at 5 is shard 2";
     const CliRun none = list("env -u JOB_COMPLETION_INDEX -u SLURM_ARRAY_TASK_ID", "--shard env");
     EXPECT_EQ(none.code, 64) << none.out;
     EXPECT_NE(none.out.find("JOB_COMPLETION_INDEX"), std::string::npos) << none.out;
-    const CliRun no_count = list("env -u SLURM_ARRAY_TASK_ID -u GLINT_SHARD_COUNT JOB_COMPLETION_INDEX=0", "--shard env");
+    const CliRun no_count =
+        list("env -u SLURM_ARRAY_TASK_ID -u GLINT_SHARD_COUNT JOB_COMPLETION_INDEX=0", "--shard env");
     EXPECT_EQ(no_count.code, 64) << no_count.out;
     EXPECT_NE(no_count.out.find("--shard-count"), std::string::npos) << no_count.out;
     for (const char* bad : {"0/3", "4/3", "1/0", "x/2", "2", "1/3/4"}) {
@@ -159,8 +165,8 @@ TEST_F(CheckCli, FourConcurrentShardsMergeIntoTheUnshardedReport) {
     std::string cmd = "pids=''; ";
     for (int k = 1; k <= 4; ++k)
         cmd += std::string(GLINT_CLI_PATH) + " check " + kSuite + " -q --shard " + std::to_string(k) + "/4 --out " +
-               (dir / ("s" + std::to_string(k))).string() + " > " + (dir / ("s" + std::to_string(k) + ".log")).string() +
-               " 2>&1 & pids=\"$pids $!\"; ";
+               (dir / ("s" + std::to_string(k))).string() + " > " +
+               (dir / ("s" + std::to_string(k) + ".log")).string() + " 2>&1 & pids=\"$pids $!\"; ";
     cmd += "rc=0; for p in $pids; do wait $p || rc=1; done; exit $rc";
     CliRun shards = test::run_command(cmd);
     ASSERT_EQ(shards.code, 0) << read_text(dir / "s1.log") << read_text(dir / "s2.log") << read_text(dir / "s3.log")
@@ -195,7 +201,8 @@ TEST_F(CheckCli, FourConcurrentShardsMergeIntoTheUnshardedReport) {
                            (dir / "bad").string());
     EXPECT_EQ(twice.code, 65) << twice.out;
     EXPECT_NE(twice.out.find("given twice"), std::string::npos) << twice.out;
-    EXPECT_EQ(run_cli("check --merge " + (dir / "s1").string() + " --shard 1/4 --out " + (dir / "bad").string()).code, 64);
+    EXPECT_EQ(run_cli("check --merge " + (dir / "s1").string() + " --shard 1/4 --out " + (dir / "bad").string()).code,
+              64);
     EXPECT_FALSE(fs::exists(dir / "bad")) << "a refused merge writes nothing";
 }
 
@@ -227,7 +234,8 @@ TEST_F(CheckCli, VerdictsMissingGoldensAndUpdateListNewChangedDeleted) {
     EXPECT_EQ(bless.code, 0) << bless.out;
     EXPECT_NE(bless.out.find("--update: 4 new, 0 changed, 1 deleted"), std::string::npos) << bless.out;
     EXPECT_NE(bless.out.find("deleted golden  " + (dir / "golden" / "old.png").lexically_normal().generic_string()),
-              std::string::npos) << bless.out;
+              std::string::npos)
+        << bless.out;
     EXPECT_TRUE(fs::exists(dir / "golden" / "old.png"));
     EXPECT_EQ(run_cli("check " + suite.string() + " -q --out " + out.string()).code, 0);
     // A changed golden fails (2), one of another size is a mismatch (3); the highest code wins.
@@ -268,8 +276,10 @@ TEST_F(CheckCli, CaseOverridesAndPolicyApply) {
     EXPECT_EQ(j["cases"][1]["policy"]["fail"]["threshold"], 0.0) << "a case's policy overrides the default key by key";
     // The same render as `glint render` with the same flags.
     const fs::path single = dir / "single.png";
-    ASSERT_EQ(run_cli("render " + (dir / "scenes" / "a.json").string() + " -q --size 64x43 --msaa 4 --specular blinn -o " +
-                      single.string()).code, 0);
+    ASSERT_EQ(run_cli("render " + (dir / "scenes" / "a.json").string() +
+                      " -q --size 64x43 --msaa 4 --specular blinn -o " + single.string())
+                  .code,
+              0);
     EXPECT_EQ(run_cli("diff " + single.string() + " " + (dir / "g" / "wide.png").string() + " --fail 0").code, 0);
 }
 
@@ -281,8 +291,10 @@ TEST_F(CheckCli, BadManifestsNameTheFileAndFieldAndWriteNothing) {
         std::vector<std::string> needles;
     };
     const std::vector<Case> cases = {
-        {R"({"cases": [{"scene": "scenes/a.json", "golden": "g.png", "shading": ["flat", "toon"]}]})", {"cases[0].shading[1]", "toon"}},
-        {R"({"cases": [{"scene": "scenes/a.json", "golden": "g.png", "shadnig": "flat"}]})", {"cases[0]", "shadnig", "shading"}},
+        {R"({"cases": [{"scene": "scenes/a.json", "golden": "g.png", "shading": ["flat", "toon"]}]})",
+         {"cases[0].shading[1]", "toon"}},
+        {R"({"cases": [{"scene": "scenes/a.json", "golden": "g.png", "shadnig": "flat"}]})",
+         {"cases[0]", "shadnig", "shading"}},
         {R"({"cases": [{"scene": "scenes/a.json"}]})", {"cases[0].golden", "missing"}},
         {R"({"cases": [{"scene": "scenes/*.yaml", "golden": "g.png"}]})", {"cases[0].scene", "matches no file"}},
         {R"({"cases": [{"scene": "scenes/a.json", "golden": "{scne}.png"}]})", {"cases[0].golden", "{scne}"}},
@@ -290,7 +302,8 @@ TEST_F(CheckCli, BadManifestsNameTheFileAndFieldAndWriteNothing) {
          {"cases[1]", "again"}},
         {R"({"cases": [{"scene": "scenes/a.json", "golden": "g.png", "msaa": 2}]})", {"cases[0].msaa"}},
         {R"({"policy": {"fail": -1}, "cases": [{"scene": "scenes/a.json", "golden": "g.png"}]})", {"policy.fail"}},
-        {R"({"cases": [{"scene": "scenes/broken.json", "golden": "g.png"}]})", {"cases[0]", "broken.json", "objects[0].shape.type"}},
+        {R"({"cases": [{"scene": "scenes/broken.json", "golden": "g.png"}]})",
+         {"cases[0]", "broken.json", "objects[0].shape.type"}},
         {R"({"cases": [)", {"suite.json:1:"}},
         {R"({"cases": []})", {"cases", "non-empty"}},
     };
@@ -300,7 +313,8 @@ TEST_F(CheckCli, BadManifestsNameTheFileAndFieldAndWriteNothing) {
         CliRun r = run_cli("check " + suite.string() + " --out " + out.string());
         EXPECT_EQ(r.code, 65) << c.manifest << "\n" << r.out;
         EXPECT_NE(r.out.find(suite.string()), std::string::npos) << "names the manifest: " << r.out;
-        for (const std::string& n : c.needles) EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
+        for (const std::string& n : c.needles)
+            EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
         EXPECT_FALSE(fs::exists(out)) << c.manifest;
     }
     EXPECT_EQ(run_cli("check " + (dir / "none.json").string()).code, 65);
@@ -341,7 +355,8 @@ TEST_F(CheckCli, GalleryOutDirWritesEachCell) {
         EXPECT_EQ(cell->width, 64);
         EXPECT_EQ(cell->height, 43);
     }
-    EXPECT_NE(run_cli("diff " + (dir / "cells" / "01-s.png").string() + " " + (dir / "cells" / "02-s.png").string()).code, 0)
+    EXPECT_NE(
+        run_cli("diff " + (dir / "cells" / "01-s.png").string() + " " + (dir / "cells" / "02-s.png").string()).code, 0)
         << "flat and phong cells differ";
 }
 

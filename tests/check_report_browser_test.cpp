@@ -28,9 +28,9 @@ std::string read_text(const fs::path& p) {
 
 // Report order: the worst first (html_report.h), by the status each section shows.
 int rank(const std::string& status) {
-    static const std::map<std::string, int> order = {{"MISSING-OUTPUT", 6}, {"MISSING-GOLDEN", 5}, {"UNREADABLE", 5},
-                                                     {"MISMATCH", 4},       {"FAIL", 3},           {"WARN", 2},
-                                                     {"PASS", 1}};
+    static const std::map<std::string, int> order = {
+        {"MISSING-OUTPUT", 6}, {"MISSING-GOLDEN", 5}, {"UNREADABLE", 5}, {"MISMATCH", 4},
+        {"FAIL", 3},           {"WARN", 2},           {"PASS", 1}};
     auto it = order.find(status);
     return it == order.end() ? 0 : it->second;
 }
@@ -47,7 +47,8 @@ TEST(CheckReportBrowser, HundredCaseReportFiltersSlidersAndImagesWork) {
         std::snprintf(name, sizeof name, "s%02d.json", i);
         std::ofstream(dir / "scenes" / name) << R"({"image": {"width": 48, "height": 32},
           "objects": [{"shape": {"type": "sphere", "segments": 12, "rings": 6}}],
-          "lights": [{"type": "point", "position": [)" << (i % 7) - 3 << ", 2, 2]}]}";
+          "lights": [{"type": "point", "position": [)"
+                                             << (i % 7) - 3 << ", 2, 2]}]}";
     }
     std::ofstream(dir / "suite.json") << R"({"name": "hundred", "policy": {"fail": 0.4, "warn": 0.001},
       "cases": [{"scene": "scenes/*.json", "shading": ["flat", "gouraud", "phong"], "width": 32,
@@ -75,7 +76,8 @@ TEST(CheckReportBrowser, HundredCaseReportFiltersSlidersAndImagesWork) {
     EXPECT_EQ(run.code, 4) << "missing goldens are the highest code here: " << run.out;
     const nlohmann::json j = nlohmann::json::parse(read_text(dir / "out" / "report.json"));
     ASSERT_EQ(j["cases"].size(), 102u);
-    const std::map<std::string, int> want = {{"PASS", 89}, {"WARN", 4}, {"FAIL", 6}, {"MISMATCH", 1}, {"MISSING-GOLDEN", 2}};
+    const std::map<std::string, int> want = {
+        {"PASS", 89}, {"WARN", 4}, {"FAIL", 6}, {"MISMATCH", 1}, {"MISSING-GOLDEN", 2}};
     EXPECT_EQ(j["counts"]["pass"], 89);
     EXPECT_EQ(j["counts"]["warn"], 4);
     EXPECT_EQ(j["counts"]["fail"], 6);
@@ -83,8 +85,9 @@ TEST(CheckReportBrowser, HundredCaseReportFiltersSlidersAndImagesWork) {
     EXPECT_EQ(j["counts"]["missing-golden"], 2);
 
     const fs::path html = dir / "out" / "report.html";
-    test::CliRun dom = test::run_command(test::chromium_command(
-        dir / "profile-dom", "--virtual-time-budget=20000 --dump-dom 'file://" + html.string() + "#selftest' 2>/dev/null"));
+    test::CliRun dom = test::run_command(
+        test::chromium_command(dir / "profile-dom", "--virtual-time-budget=20000 --dump-dom 'file://" + html.string() +
+                                                        "#selftest' 2>/dev/null"));
     ASSERT_EQ(dom.code, 0) << dom.out.substr(0, 2000);
     // Sections: 102, worst first.
     std::vector<std::string> statuses;
@@ -94,7 +97,8 @@ TEST(CheckReportBrowser, HundredCaseReportFiltersSlidersAndImagesWork) {
     }
     ASSERT_EQ(statuses.size(), 102u);
     for (size_t i = 1; i < statuses.size(); ++i)
-        EXPECT_GE(rank(statuses[i - 1]), rank(statuses[i])) << "section " << i << ": " << statuses[i - 1] << " before " << statuses[i];
+        EXPECT_GE(rank(statuses[i - 1]), rank(statuses[i]))
+            << "section " << i << ": " << statuses[i - 1] << " before " << statuses[i];
     EXPECT_EQ(statuses.front(), "MISSING-GOLDEN");
     EXPECT_EQ(statuses.back(), "PASS");
     const size_t st = dom.out.find("id=\"selftest\"");
@@ -109,13 +113,17 @@ TEST(CheckReportBrowser, HundredCaseReportFiltersSlidersAndImagesWork) {
     EXPECT_EQ(sliders, 10u) << "4 warn + 6 fail";
     EXPECT_EQ(alone, 92u) << "89 pass + 1 mismatch + 2 missing goldens";
     for (const char* name : {"s01.flat FAIL", "s02.flat WARN"})
-        EXPECT_NE(selftest.find(std::string("section ") + name + " slider50=over slider10=under"), std::string::npos) << name;
+        EXPECT_NE(selftest.find(std::string("section ") + name + " slider50=over slider10=under"), std::string::npos)
+            << name;
     for (const auto& [status, n] : want)
         EXPECT_NE(selftest.find("filter " + status + " visible=" + std::to_string(n) + "\n"), std::string::npos)
-            << "filter " << status << ":\n" << selftest.substr(selftest.find("filter "), 400);
+            << "filter " << status << ":\n"
+            << selftest.substr(selftest.find("filter "), 400);
     const std::string first = "s04.phong"; // MISSING-GOLDEN sort by name: s04.phong before s33.flat
-    EXPECT_NE(selftest.find("search " + first + " visible=1\n"), std::string::npos) << selftest.substr(selftest.find("search"), 200);
-    EXPECT_NE(selftest.find("thumbs shown=102 of 102"), std::string::npos) << selftest.substr(selftest.find("thumbs"), 200);
+    EXPECT_NE(selftest.find("search " + first + " visible=1\n"), std::string::npos)
+        << selftest.substr(selftest.find("search"), 200);
+    EXPECT_NE(selftest.find("thumbs shown=102 of 102"), std::string::npos)
+        << selftest.substr(selftest.find("thumbs"), 200);
     const size_t dec = selftest.find("images decoded=");
     ASSERT_NE(dec, std::string::npos);
     const std::string decoded = selftest.substr(dec + 15, selftest.find('\n', dec) - dec - 15);

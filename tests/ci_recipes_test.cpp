@@ -14,9 +14,9 @@ TEST(CiRecipes, MatrixIndexedJobAndSlurmArrayRunAndMergeToTheUnshardedReport) {
     ASSERT_EQ(test::run_command("python3 -c 'import yaml' 2>&1").code, 0)
         << "python3-yaml is not installed (apt-get install python3-yaml; scripts/test.sh does it)";
     const std::string work = std::string(GLINT_BINARY_DIR) + "/test-output/ci-recipes";
-    test::CliRun r = test::run_command("python3 " + test::source_path("tests/ci_recipes_check.py") + " --source " +
-                                       std::string(GLINT_SOURCE_DIR) + " --glint " + GLINT_CLI_PATH + " --work " + work +
-                                       " 2>&1");
+    test::CliRun r =
+        test::run_command("python3 " + test::source_path("tests/ci_recipes_check.py") + " --source " +
+                          std::string(GLINT_SOURCE_DIR) + " --glint " + GLINT_CLI_PATH + " --work " + work + " 2>&1");
     EXPECT_EQ(r.code, 0) << r.out;
 }
 

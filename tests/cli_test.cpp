@@ -23,9 +23,7 @@ using test::run_cli;
 class Cli : public ::testing::Test {
 protected:
     fs::path dir;
-    void SetUp() override {
-        dir = test::fresh_test_dir("cli-");
-    }
+    void SetUp() override { dir = test::fresh_test_dir("cli-"); }
     fs::path write(const std::string& name, const std::string& text) {
         fs::path p = dir / name;
         std::ofstream(p) << text;
@@ -38,7 +36,8 @@ protected:
         CliRun r = run_cli("render " + scene.string() + " -o " + out.string());
         EXPECT_EQ(r.code, 2) << r.out;
         EXPECT_NE(r.out.find(scene.string()), std::string::npos) << "message should name the file: " << r.out;
-        for (const std::string& n : needles) EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
+        for (const std::string& n : needles)
+            EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
         EXPECT_FALSE(fs::exists(out)) << "no partial output";
     }
 };
@@ -66,7 +65,7 @@ TEST_F(Cli, RendersShowcaseToPng) {
 TEST_F(Cli, WritesFloatImage) {
     fs::path out = dir / "a.pfm";
     CliRun r = run_cli("render " + write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})")).string() +
-                    " --float " + out.string());
+                       " --float " + out.string());
     EXPECT_EQ(r.code, 0) << r.out;
     EXPECT_EQ(fs::file_size(out), std::string("PF\n32 32\n-1.0\n").size() + 32 * 32 * 12);
 }
@@ -96,7 +95,10 @@ TEST_F(Cli, UnknownCommandIsUsageError) { EXPECT_EQ(run_cli("rendr").code, 2); }
 
 TEST_F(Cli, BadFlagValuesNameTheFlag) {
     fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
-    struct Case { const char* flags; const char* needle; };
+    struct Case {
+        const char* flags;
+        const char* needle;
+    };
     for (Case c : {Case{"--shading toon", "--shading"}, Case{"--msaa 2", "--msaa"}, Case{"--size 10", "--size"},
                    Case{"--size 0x10", "--size width"}, Case{"--area-samples 0", "--area-samples"},
                    Case{"--compat vulkan", "--compat"}, Case{"--specular cook", "--specular"},
@@ -151,8 +153,9 @@ TEST_F(Cli, RejectsWrongType) {
 }
 
 TEST_F(Cli, RejectsNegativeSpotExponent) {
-    expect_rejected(with_light(R"({"type": "spot", "position": [0,3,0], "direction": [0,-1,0], "cutoff_deg": 30, "exponent": -1})"),
-                    {"lights[0].exponent"});
+    expect_rejected(
+        with_light(R"({"type": "spot", "position": [0,3,0], "direction": [0,-1,0], "cutoff_deg": 30, "exponent": -1})"),
+        {"lights[0].exponent"});
 }
 
 TEST_F(Cli, RejectsBadJsonWithLineNumber) {
@@ -160,13 +163,13 @@ TEST_F(Cli, RejectsBadJsonWithLineNumber) {
 }
 
 TEST_F(Cli, RejectsBadImageSize) {
-    expect_rejected(R"({"image": {"width": 0, "height": 32}, "objects": [{"shape": {"type": "sphere"}}]})", {"image.width"});
+    expect_rejected(R"({"image": {"width": 0, "height": 32}, "objects": [{"shape": {"type": "sphere"}}]})",
+                    {"image.width"});
 }
 
 TEST_F(Cli, RejectsUnknownShape) {
     expect_rejected(R"({"objects": [{"shape": {"type": "blob"}}]})", {"objects[0].shape.type", "blob"});
 }
-
 
 TEST_F(Cli, ReferenceMissingExitsFourAndWritesNothing) {
     fs::path scene = write("s.json", with_light(R"({"type": "point", "position": [2,2,2]})"));
@@ -248,8 +251,9 @@ TEST_F(Cli, TruthWritesTheGroundTruth) {
 }
 
 TEST_F(Cli, SweepWritesCsvAndCharts) {
-    CliRun r = run_cli("sweep " + test::source_path("scenes/lecture/tube_light.json") + " --out " + (dir / "sw").string() +
-                       " --size 48x48 --levels 4,8 --samples 1,4 --shadings gouraud,phong --frames 1 -q");
+    CliRun r =
+        run_cli("sweep " + test::source_path("scenes/lecture/tube_light.json") + " --out " + (dir / "sw").string() +
+                " --size 48x48 --levels 4,8 --samples 1,4 --shadings gouraud,phong --frames 1 -q");
     ASSERT_EQ(r.code, 0) << r.out;
     for (const char* f : {"sweep.csv", "sweep.svg", "sweep.png"}) EXPECT_TRUE(fs::exists(dir / "sw" / f)) << f;
     std::ifstream csv(dir / "sw" / "sweep.csv");

@@ -11,8 +11,8 @@
 
 namespace glint::test {
 
-std::vector<gpu::vec4> run_compute(const uint32_t* spirv, size_t spirv_bytes, const void* inputs,
-                                   size_t input_bytes, uint32_t count) {
+std::vector<gpu::vec4> run_compute(const uint32_t* spirv, size_t spirv_bytes, const void* inputs, size_t input_bytes,
+                                   uint32_t count) {
     DeviceOptions o;
     o.validation = true;
     auto ctx_r = vk::create_context(o);

@@ -14,7 +14,7 @@ namespace glint::test {
 
 // `count` cases of `input_bytes / count` bytes each. Adds a test failure (and returns nothing)
 // when there is no device; a validation message fails the calling test too.
-std::vector<gpu::vec4> run_compute(const uint32_t* spirv, size_t spirv_bytes, const void* inputs,
-                                   size_t input_bytes, uint32_t count);
+std::vector<gpu::vec4> run_compute(const uint32_t* spirv, size_t spirv_bytes, const void* inputs, size_t input_bytes,
+                                   uint32_t count);
 
 } // namespace glint::test

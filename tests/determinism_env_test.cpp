@@ -38,7 +38,8 @@ TEST(DeterminismEnv, LectureScenesAreByteIdenticalForAnyThreadCountAndVectorWidt
     std::string entries;
     for (const std::string& s : scenes)
         for (const char* mode : {"flat", "gouraud", "phong"})
-            entries += std::string(entries.empty() ? "" : ", ") + R"({"scene": "lecture/)" + s + R"(", "shading": ")" + mode + R"("})";
+            entries += std::string(entries.empty() ? "" : ", ") + R"({"scene": "lecture/)" + s + R"(", "shading": ")" +
+                       mode + R"("})";
     std::ofstream(dir / "all.json") << R"({"columns": 12, "cell": [96, 96], "entries": [)" << entries << "]}";
 
     struct Config {

@@ -53,9 +53,7 @@ ImageF shifted(ImageF image, std::initializer_list<std::pair<int, int>> pixels, 
 class DiffCli : public ::testing::Test {
 protected:
     fs::path dir;
-    void SetUp() override {
-        dir = test::fresh_test_dir("diff-");
-    }
+    void SetUp() override { dir = test::fresh_test_dir("diff-"); }
     std::string png(const std::string& name, const ImageF& image) {
         fs::path p = dir / name;
         fs::create_directories(p.parent_path());
@@ -109,13 +107,15 @@ TEST_F(DiffCli, FailTierTripsOverThreshold) {
 
 TEST_F(DiffCli, FailPercentAllowsAShareOfPixels) {
     // 3 of 100 pixels over.
-    const std::string a = png("a.png", base_image()), b = png("b.png", shifted(base_image(), {{1, 1}, {2, 2}, {3, 3}}, 0.2f));
+    const std::string a = png("a.png", base_image()),
+                      b = png("b.png", shifted(base_image(), {{1, 1}, {2, 2}, {3, 3}}, 0.2f));
     EXPECT_EQ(diff(a, b, "--fail 0.1 --fail-percent 3"), 0) << last;
     EXPECT_EQ(diff(a, b, "--fail 0.1 --fail-percent 2.5"), 2) << last;
 }
 
 TEST_F(DiffCli, AllowFailuresAllowsACountOfPixels) {
-    const std::string a = png("a.png", base_image()), b = png("b.png", shifted(base_image(), {{1, 1}, {2, 2}, {3, 3}}, 0.2f));
+    const std::string a = png("a.png", base_image()),
+                      b = png("b.png", shifted(base_image(), {{1, 1}, {2, 2}, {3, 3}}, 0.2f));
     EXPECT_EQ(diff(a, b, "--fail 0.1 --allow-failures 3"), 0) << last;
     EXPECT_EQ(diff(a, b, "--fail 0.1 --allow-failures 2"), 2) << last;
 }
@@ -257,7 +257,8 @@ TEST_F(DiffCli, ThreadCountDoesNotChangeTheNumbers) {
     }
     const std::string pa = pfm("a.pfm", a), pb = pfm("b.pfm", b);
     auto metrics = [&](int t) {
-        nlohmann::json j = nlohmann::json::parse(run_cli("diff " + pa + " " + pb + " --json --threads " + std::to_string(t), false).out);
+        nlohmann::json j = nlohmann::json::parse(
+            run_cli("diff " + pa + " " + pb + " --json --threads " + std::to_string(t), false).out);
         return j["comparisons"][0]["metrics"].dump();
     };
     EXPECT_EQ(metrics(1), metrics(3));
@@ -281,18 +282,30 @@ bool well_formed_xml(const std::string& s, std::string& why) {
             continue;
         }
         const size_t end = s.find('>', i);
-        if (end == std::string::npos) { why = "unclosed tag"; return false; }
+        if (end == std::string::npos) {
+            why = "unclosed tag";
+            return false;
+        }
         std::string tag = s.substr(i + 1, end - i - 1);
         i = end + 1;
-        if (std::count(tag.begin(), tag.end(), '"') % 2) { why = "unbalanced quotes in <" + tag + ">"; return false; }
+        if (std::count(tag.begin(), tag.end(), '"') % 2) {
+            why = "unbalanced quotes in <" + tag + ">";
+            return false;
+        }
         if (tag[0] == '/') {
-            if (stack.empty() || stack.back() != tag.substr(1)) { why = "mismatched </" + tag.substr(1) + ">"; return false; }
+            if (stack.empty() || stack.back() != tag.substr(1)) {
+                why = "mismatched </" + tag.substr(1) + ">";
+                return false;
+            }
             stack.pop_back();
         } else if (tag.back() != '/') {
             stack.push_back(tag.substr(0, tag.find_first_of(" \n\t")));
         }
     }
-    if (!stack.empty()) { why = "unclosed <" + stack.back() + ">"; return false; }
+    if (!stack.empty()) {
+        why = "unclosed <" + stack.back() + ">";
+        return false;
+    }
     return true;
 }
 
@@ -306,7 +319,8 @@ TEST_F(DiffCli, JunitIsWellFormedWithOneTestcasePerComparison) {
     std::ofstream(dir / "A" / "broken.png") << "nope";
     std::ofstream(dir / "B" / "broken.png") << "nope";
     const fs::path junit = dir / "report" / "junit.xml";
-    EXPECT_EQ(diff("'" + (dir / "A").string() + "'", "'" + (dir / "B").string() + "'", "--junit " + junit.string()), 4) << last;
+    EXPECT_EQ(diff("'" + (dir / "A").string() + "'", "'" + (dir / "B").string() + "'", "--junit " + junit.string()), 4)
+        << last;
     std::ifstream in(junit);
     const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::string why;
@@ -319,7 +333,8 @@ TEST_F(DiffCli, JunitIsWellFormedWithOneTestcasePerComparison) {
 }
 
 TEST_F(DiffCli, OutWritesAHeatMapWithAScaleBar) {
-    const std::string a = png("a.png", base_image(300, 20)), b = png("b.png", shifted(base_image(300, 20), {{5, 5}}, 0.5f));
+    const std::string a = png("a.png", base_image(300, 20)),
+                      b = png("b.png", shifted(base_image(300, 20), {{5, 5}}, 0.5f));
     const fs::path out = dir / "diff.png", sbs = dir / "sbs.png";
     EXPECT_EQ(diff(a, b, "--out " + out.string() + " --side-by-side " + sbs.string()), 2) << last;
     Result<ImageF> map = read_image(out);

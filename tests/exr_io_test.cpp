@@ -40,7 +40,7 @@ ImageF hdr_image() {
         for (int x = 0; x < 5; ++x) {
             float* p = image.at(x, y);
             p[0] = 0.1f * float(x) + 0.01f * float(y);
-            p[1] = float(x) * 2.5f;       // up to 10
+            p[1] = float(x) * 2.5f; // up to 10
             p[2] = y == 1 ? -0.5f : 1000.0f;
             p[3] = float(x) / 4.0f;
         }
@@ -52,7 +52,7 @@ ImageF hdr_image() {
 float to_half_precision(float v) {
     if (v == 0.0f) return v;
     int e = 0;
-    std::frexp(v, &e); // v = m * 2^e, 0.5 <= |m| < 1
+    std::frexp(v, &e);                    // v = m * 2^e, 0.5 <= |m| < 1
     const int exp = std::max(e - 1, -14); // normal range, or the subnormal step
     const float step = std::ldexp(1.0f, exp - 10);
     return std::nearbyint(v / step) * step;
@@ -108,7 +108,8 @@ TEST_F(ExrIo, SameImageGivesSameBytes) {
 
 TEST_F(ExrIo, TextIsStoredAsStringAttributes) {
     ImageWriteOptions o;
-    o.text = {{"Software", "glint test"}, {"glint.options", "render a.json --size 64x64"}, {"glint.device", "caf\xc3\xa9"}};
+    o.text = {
+        {"Software", "glint test"}, {"glint.options", "render a.json --size 64x64"}, {"glint.device", "caf\xc3\xa9"}};
     ASSERT_TRUE(write_image(dir_ / "t.exr", hdr_image(), o).ok());
     auto text = read_image_text(dir_ / "t.exr");
     ASSERT_TRUE(text.ok()) << text.error().message;

@@ -126,8 +126,8 @@ TEST(FailureModes, MachBandJumpEqualsTheDifferenceOfCentroidEvaluations) {
     kink_stats(Shading::phong, &pj, &pk);
     std::printf("  gouraud: jump %.2f/255, kink %.3f/255 per pixel; phong: jump %.2f/255, kink %.3f/255\n", gj * 255,
                 gk * 255, pj * 255, pk * 255);
-    EXPECT_LT(gj * 255, 1.0);      // continuous colour across the edge
-    EXPECT_GT(gk, 2.0 * pk);       // the slope changes at Gouraud's edges (measured 2.7x Phong's curvature)
+    EXPECT_LT(gj * 255, 1.0); // continuous colour across the edge
+    EXPECT_GT(gk, 2.0 * pk);  // the slope changes at Gouraud's edges (measured 2.7x Phong's curvature)
 }
 
 // Peak error of each mode against the truth on the lecture's failure scenes.
@@ -156,7 +156,15 @@ TEST(FailureModes, GouraudMissesASpotBetweenVertices) {
     std::printf("  1-quad plane, narrow spot: peak error gouraud %.1f/255, phong %.2f/255\n", g, p);
     EXPECT_GT(g, 150.0);
     // Phong is exact but for pixels that straddle the hard cone edge in float.
-    EXPECT_LT(error_against_truth([&] { Scene q = s; q.render.shading = Shading::phong; return render(*r, q); }(), truth).mean, 0.05);
+    EXPECT_LT(error_against_truth(
+                  [&] {
+                      Scene q = s;
+                      q.render.shading = Shading::phong;
+                      return render(*r, q);
+                  }(),
+                  truth)
+                  .mean,
+              0.05);
 }
 
 TEST(FailureModes, AveragedNormalsRoundACubeWhileCreaseSplittingKeepsItExact) {
@@ -168,14 +176,18 @@ TEST(FailureModes, AveragedNormalsRoundACubeWhileCreaseSplittingKeepsItExact) {
         Scene one = s;
         one.objects = {s.objects[keep]};
         GroundTruth truth = render_ground_truth(one);
-        ErrorSummary phong = [&] { Scene q = one; q.render.shading = Shading::phong; return error_against_truth(render(*r, q), truth); }();
+        ErrorSummary phong = [&] {
+            Scene q = one;
+            q.render.shading = Shading::phong;
+            return error_against_truth(render(*r, q), truth);
+        }();
         return phong;
     };
     ErrorSummary averaged = alone(0), split = alone(1);
-    std::printf("  cube, phong: averaged normals mean %.2f/255 max %.1f/255; crease-split mean %.4f/255\n", averaged.mean,
-                averaged.max, split.mean);
-    EXPECT_GT(averaged.mean, 2.0);   // measured 5.0/255 mean
-    EXPECT_GT(averaged.max, 100.0);  // measured 173/255 at the rounded edges
+    std::printf("  cube, phong: averaged normals mean %.2f/255 max %.1f/255; crease-split mean %.4f/255\n",
+                averaged.mean, averaged.max, split.mean);
+    EXPECT_GT(averaged.mean, 2.0);  // measured 5.0/255 mean
+    EXPECT_GT(averaged.max, 100.0); // measured 173/255 at the rounded edges
     EXPECT_LT(split.mean, 0.05);
 }
 
@@ -244,7 +256,9 @@ TEST(FailureModes, AreaLightErrorFallsWithSampleCountForEveryPattern) {
             if (n == 1) first = e;
             last = e;
         }
-        const char* name = pattern == SamplePattern::grid ? "grid" : pattern == SamplePattern::corners ? "corners" : "low-discrepancy";
+        const char* name = pattern == SamplePattern::grid      ? "grid"
+                           : pattern == SamplePattern::corners ? "corners"
+                                                               : "low-discrepancy";
         std::printf("  %-16s mean error by samples (1/255):%s\n", name, line.c_str());
         EXPECT_LT(last, first / 10) << name;
         if (pattern == SamplePattern::grid) {
@@ -285,10 +299,11 @@ TEST(FailureModes, NoNanOrInfForExtremeButLegalParameters) {
                 l.type = light_case == 2 ? LightType::directional : LightType::point;
                 l.attenuation = {0, 0, 1};
                 l.position = light_case == 0 ? dvec3(0, 0, 0) : dvec3(0.2, 1e-7, 0.1); // on / next to the surface
-                l.direction = {1, -1e-9, 0};                                        // grazing
+                l.direction = {1, -1e-9, 0};                                           // grazing
                 s.lights.push_back(l);
                 ImageF img = render(*r, s);
-                for (float v : img.rgba) ASSERT_TRUE(std::isfinite(v)) << "shininess " << shininess << " case " << light_case;
+                for (float v : img.rgba)
+                    ASSERT_TRUE(std::isfinite(v)) << "shininess " << shininess << " case " << light_case;
                 ++checked;
             }
     EXPECT_EQ(checked, 27u);

@@ -64,8 +64,10 @@ Scene quad_scene(TextureImage image, Sampler sampler = {}, bool facing_camera = 
     mesh->positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
     mesh->normals.assign(4, dvec3(0, 0, facing_camera ? 1 : -1));
     mesh->uv0 = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
-    if (facing_camera) mesh->add_face({0, 1, 2, 3});
-    else mesh->add_face({0, 3, 2, 1});
+    if (facing_camera)
+        mesh->add_face({0, 1, 2, 3});
+    else
+        mesh->add_face({0, 3, 2, 1});
     Object o;
     o.shape = MeshShape{mesh, "quad"};
     s.objects.push_back(o);
@@ -102,7 +104,8 @@ uint32_t pixel(const Image8& im, int x, int y) {
 }
 
 // Expects every pixel to be the checker texel (column, row) that `texel_of(u, v)` names.
-template <class F> void expect_checker(const Image8& im, F texel_of, const char* what) {
+template <class F>
+void expect_checker(const Image8& im, F texel_of, const char* what) {
     const uint32_t tex[2][2] = {{red, green}, {blue, white}}; // [row][column]
     int wrong = 0;
     for (int y = 0; y < kSize; ++y)
@@ -147,7 +150,7 @@ TEST(TextureSampling, BilinearIsExactAtTexelCentresAndLinearBetween) {
     EXPECT_DOUBLE_EQ(sample_texture(s, 0, {0.75, 0.5}).r, 1.0); // texel 1's centre
     EXPECT_DOUBLE_EQ(sample_texture(s, 0, {0.5, 0.5}).r, 0.5);
     EXPECT_DOUBLE_EQ(sample_texture(s, 0, {0.375, 0.5}).r, 0.25);
-    EXPECT_DOUBLE_EQ(sample_texture(s, 0, {0.1, 0.5}).r, 0.0);  // clamped before texel 0's centre
+    EXPECT_DOUBLE_EQ(sample_texture(s, 0, {0.1, 0.5}).r, 0.0); // clamped before texel 0's centre
 }
 
 TEST(TextureSampling, SrgbImagesAreDecodedWithTheSrgbCurve) {
@@ -212,7 +215,12 @@ TEST(GltfTextureGpu, NearestCheckerLandsOnItsTexels) {
     auto r = test::make_renderer();
     ASSERT_TRUE(r);
     Image8 im = render8(*r, quad_scene(checker(), nearest()));
-    expect_checker(im, [](double u, double v) { return std::pair{u < 0.5 ? 0 : 1, v < 0.5 ? 0 : 1}; }, "identity");
+    expect_checker(
+        im,
+        [](double u, double v) {
+            return std::pair{u < 0.5 ? 0 : 1, v < 0.5 ? 0 : 1};
+        },
+        "identity");
 }
 
 TEST(GltfTextureGpu, TextureTransformMovesTheCheckerWhereTheMathsSays) {
@@ -222,30 +230,45 @@ TEST(GltfTextureGpu, TextureTransformMovesTheCheckerWhereTheMathsSays) {
         Scene s = quad_scene(checker(), nearest());
         s.materials[0].emissive_texture->offset = {0.25, 0};
         // u' = u + 0.25: column floor(2u') mod 2, repeated.
-        expect_checker(render8(*r, s), [](double u, double v) { return std::pair{mod2(2 * (u + 0.25)), mod2(2 * v)}; },
-                       "offset");
+        expect_checker(
+            render8(*r, s),
+            [](double u, double v) {
+                return std::pair{mod2(2 * (u + 0.25)), mod2(2 * v)};
+            },
+            "offset");
     }
     {
         Scene s = quad_scene(checker(), nearest());
         s.materials[0].emissive_texture->rotation = pi / 2;
         // R = [0 1; -1 0]: (u, v) -> (v, -u).
-        expect_checker(render8(*r, s), [](double u, double v) { return std::pair{mod2(2 * v), mod2(-2 * u)}; },
-                       "rotation");
+        expect_checker(
+            render8(*r, s),
+            [](double u, double v) {
+                return std::pair{mod2(2 * v), mod2(-2 * u)};
+            },
+            "rotation");
     }
     {
         Scene s = quad_scene(checker(), nearest(TextureWrap::clamp_to_edge));
         s.materials[0].emissive_texture->scale = {2, 1};
         // u' = 2u, clamped to the last column past 1.
-        expect_checker(render8(*r, s), [](double u, double v) { return std::pair{u < 0.25 ? 0 : 1, v < 0.5 ? 0 : 1}; },
-                       "scale, clamp to edge");
+        expect_checker(
+            render8(*r, s),
+            [](double u, double v) {
+                return std::pair{u < 0.25 ? 0 : 1, v < 0.5 ? 0 : 1};
+            },
+            "scale, clamp to edge");
     }
     {
         Scene s = quad_scene(checker(), nearest(TextureWrap::mirrored_repeat));
         s.materials[0].emissive_texture->scale = {2, 1};
         // u' = 2u; in [1, 2) the image is mirrored: columns 0 1 | 1 0.
-        expect_checker(render8(*r, s),
-                       [](double u, double v) { return std::pair{u < 0.25 || u >= 0.75 ? 0 : 1, v < 0.5 ? 0 : 1}; },
-                       "scale, mirrored repeat");
+        expect_checker(
+            render8(*r, s),
+            [](double u, double v) {
+                return std::pair{u < 0.25 || u >= 0.75 ? 0 : 1, v < 0.5 ? 0 : 1};
+            },
+            "scale, mirrored repeat");
     }
 }
 
@@ -258,10 +281,19 @@ TEST(GltfTextureGpu, TexcoordOneIsReadWhenTheMaterialAsksForIt) {
     mesh->uv0.assign(4, dvec2(0.1, 0.1)); // TEXCOORD_0 would give red everywhere
     s.objects[0].shape = MeshShape{mesh, "quad"};
     s.materials[0].emissive_texture->texcoord = 1;
-    expect_checker(render8(*r, s), [](double u, double v) { return std::pair{u < 0.5 ? 0 : 1, v < 0.5 ? 0 : 1}; },
-                   "TEXCOORD_1");
+    expect_checker(
+        render8(*r, s),
+        [](double u, double v) {
+            return std::pair{u < 0.5 ? 0 : 1, v < 0.5 ? 0 : 1};
+        },
+        "TEXCOORD_1");
     s.materials[0].emissive_texture->texcoord = 0;
-    expect_checker(render8(*r, s), [](double, double) { return std::pair{0, 0}; }, "TEXCOORD_0");
+    expect_checker(
+        render8(*r, s),
+        [](double, double) {
+            return std::pair{0, 0};
+        },
+        "TEXCOORD_0");
 }
 
 TEST(GltfTextureGpu, SrgbTexturesAreDecodedBeforeTheyAreUsed) {
@@ -315,7 +347,8 @@ TEST(GltfTextureGpu, MaskedTexelsAreHolesInEveryShadingMode) {
         for (int y = 0; y < kSize; y += 5)
             for (int x : {3, 12, 20, 28}) {
                 const bool hole = x < kSize / 2;
-                EXPECT_EQ(pixel(masked, x, y), hole ? blue : pixel(opaque, x, y)) << int(mode) << " at " << x << "," << y;
+                EXPECT_EQ(pixel(masked, x, y), hole ? blue : pixel(opaque, x, y))
+                    << int(mode) << " at " << x << "," << y;
                 EXPECT_NE(pixel(opaque, x, y), blue) << int(mode);
             }
     }
@@ -503,8 +536,9 @@ TEST(GltfTextureLoading, BoxTexturedReadsItsBaseColourTextureAndSampler) {
     const nlohmann::json& gs = doc["samplers"][0];
     const Sampler& s = m->textures[0].sampler;
     EXPECT_EQ(s.mag, gs["magFilter"] == 9728 ? TextureFilter::nearest : TextureFilter::linear);
-    EXPECT_EQ(s.wrap_s, gs["wrapS"] == 33071 ? TextureWrap::clamp_to_edge
-                        : gs["wrapS"] == 33648 ? TextureWrap::mirrored_repeat : TextureWrap::repeat);
+    EXPECT_EQ(s.wrap_s, gs["wrapS"] == 33071   ? TextureWrap::clamp_to_edge
+                        : gs["wrapS"] == 33648 ? TextureWrap::mirrored_repeat
+                                               : TextureWrap::repeat);
     ASSERT_FALSE(m->materials.empty());
     ASSERT_TRUE(m->materials[0].base_color_texture);
     EXPECT_EQ(m->materials[0].base_color_texture->texcoord, 0u);

@@ -47,8 +47,9 @@ std::string driver_info() {
 Status promote(const Image8& actual, const fs::path& golden, const fs::path& sidecar) {
     if (Status s = write_png(golden, actual, 9); !s) return s;
     const char* width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
-    std::string text = "{\n  \"mesa\": \"" + json_escape(driver_info()) + "\",\n  \"cpu\": \"" + json_escape(cpu_model()) +
-                       "\",\n  \"lp_native_vector_width\": \"" + (width ? width : "default") + "\"\n}\n";
+    std::string text = "{\n  \"mesa\": \"" + json_escape(driver_info()) + "\",\n  \"cpu\": \"" +
+                       json_escape(cpu_model()) + "\",\n  \"lp_native_vector_width\": \"" +
+                       (width ? width : "default") + "\"\n}\n";
     return write_file_atomic(sidecar, text.data(), text.size());
 }
 
@@ -66,9 +67,8 @@ Status promote(const Image8& actual, const fs::path& golden, const fs::path& sid
     bool update = env_on("GLINT_UPDATE_GOLDENS") && !env_on("CI");
     if (!fs::exists(golden)) {
         if (!update)
-            return ::testing::AssertionFailure()
-                   << "no golden " << golden << "; look at " << actual_path
-                   << " and, if it is right, run the test with GLINT_UPDATE_GOLDENS=1";
+            return ::testing::AssertionFailure() << "no golden " << golden << "; look at " << actual_path
+                                                 << " and, if it is right, run the test with GLINT_UPDATE_GOLDENS=1";
         Status s = promote(actual, golden, sidecar);
         if (!s) return ::testing::AssertionFailure() << s.error().message;
         return ::testing::AssertionSuccess() << "wrote new golden " << golden;
@@ -87,10 +87,12 @@ Status promote(const Image8& actual, const fs::path& golden, const fs::path& sid
     if (c.code == DiffCode::pass || c.code == DiffCode::warn) return ::testing::AssertionSuccess();
     if (!c.metrics) return ::testing::AssertionFailure() << name << ": " << diff_code_name(c.code) << ": " << c.reason;
     fs::path diff_path = out_dir / (name + ".diff.png");
-    (void)write_png(diff_path, with_scale_bar(error_heatmap(c.error, c.actual->width, c.actual->height, c.scale_max), c.scale_max));
+    (void)write_png(
+        diff_path, with_scale_bar(error_heatmap(c.error, c.actual->width, c.actual->height, c.scale_max), c.scale_max));
     std::ostringstream msg;
-    msg << name << ": " << c.reason << " (max " << c.metrics->overall.max_abs * 255 << "/255 at " << c.metrics->overall.x
-        << "," << c.metrics->overall.y << "); actual " << actual_path << ", diff " << diff_path << ", golden " << golden;
+    msg << name << ": " << c.reason << " (max " << c.metrics->overall.max_abs * 255 << "/255 at "
+        << c.metrics->overall.x << "," << c.metrics->overall.y << "); actual " << actual_path << ", diff " << diff_path
+        << ", golden " << golden;
     return ::testing::AssertionFailure() << msg.str();
 }
 

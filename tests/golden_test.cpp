@@ -39,7 +39,8 @@ TEST(GoldenSuite, LectureScenesInEveryModeMatchTheirGoldensInOneCheckRun) {
     std::set<std::string> expected;
     for (const auto& e : fs::directory_iterator(test::source_path("scenes/lecture")))
         if (e.path().extension() == ".json")
-            for (const char* mode : {"flat", "gouraud", "phong"}) expected.insert(e.path().stem().string() + "." + mode);
+            for (const char* mode : {"flat", "gouraud", "phong"})
+                expected.insert(e.path().stem().string() + "." + mode);
     std::set<std::string> got;
     for (const auto& c : j["cases"]) {
         got.insert(c["name"].get<std::string>());
@@ -79,7 +80,8 @@ TEST(GoldenHelper, ExpectImageMatchesAgreesWithTheSuiteOnALectureGolden) {
     // Five steps on one pixel is over the hard limit: the helper must say so.
     Image8 off = *img;
     off.at(10, 10)[0] = uint8_t(off.at(10, 10)[0] < 128 ? off.at(10, 10)[0] + 5 : off.at(10, 10)[0] - 5);
-    const ::testing::AssertionResult bad = test::image_matches(off, "golden.specular_highlight.phong", lecture_policy());
+    const ::testing::AssertionResult bad =
+        test::image_matches(off, "golden.specular_highlight.phong", lecture_policy());
     EXPECT_FALSE(bad);
     EXPECT_NE(std::string(bad.message()).find("--hard-fail"), std::string::npos) << bad.message();
 }

@@ -37,7 +37,9 @@ ImageF gradient(int w, int h) {
     return image;
 }
 
-std::string chromium(const fs::path& profile, const std::string& extra) { return test::chromium_command(profile, extra); }
+std::string chromium(const fs::path& profile, const std::string& extra) {
+    return test::chromium_command(profile, extra);
+}
 
 TEST(HtmlReportBrowser, ListsComparisonsFailuresFirstSliderWorksScreenshotNotBlank) {
     ASSERT_EQ(run("command -v chromium >/dev/null 2>&1").code, 0)
@@ -49,9 +51,9 @@ TEST(HtmlReportBrowser, ListsComparisonsFailuresFirstSliderWorksScreenshotNotBla
     fs::create_directories(dir / "B");
     const ImageF img = gradient(64, 48);
     ImageF warn = img, fail = img;
-    warn.at(3, 3)[0] = img.at(3, 3)[0] > 0.5f ? 0.0f : 0.1f;                 // 0.1 off: warn tier
+    warn.at(3, 3)[0] = img.at(3, 3)[0] > 0.5f ? 0.0f : 0.1f; // 0.1 off: warn tier
     for (int y = 10; y < 30; ++y)
-        for (int x = 20; x < 40; ++x) fail.at(x, y)[2] = 1.0f;               // a square: fail tier
+        for (int x = 20; x < 40; ++x) fail.at(x, y)[2] = 1.0f; // a square: fail tier
     auto png = [&](const fs::path& p, const ImageF& image) { ASSERT_TRUE(write_png(p, to_image8(image)).ok()); };
     png(dir / "A" / "pass.png", img);
     png(dir / "B" / "pass.png", img);
@@ -63,13 +65,13 @@ TEST(HtmlReportBrowser, ListsComparisonsFailuresFirstSliderWorksScreenshotNotBla
 
     const fs::path html = dir / "report.html";
     ProcessRun diff = run(std::string(GLINT_CLI_PATH) + " diff " + (dir / "A").string() + " " + (dir / "B").string() +
-                   " --fail 0.5 --warn 0.01 --html " + html.string() + " 2>&1");
+                          " --fail 0.5 --warn 0.01 --html " + html.string() + " 2>&1");
     ASSERT_EQ(diff.code, 2) << diff.out;
     ASSERT_TRUE(fs::exists(html));
 
     // DOM after the page's scripts ran, with the #selftest hook.
-    ProcessRun dom = run(chromium(dir / "profile-dom", "--virtual-time-budget=10000 --dump-dom 'file://" + html.string() +
-                                                     "#selftest' 2>/dev/null"));
+    ProcessRun dom = run(chromium(dir / "profile-dom", "--virtual-time-budget=10000 --dump-dom 'file://" +
+                                                           html.string() + "#selftest' 2>/dev/null"));
     ASSERT_EQ(dom.code, 0) << dom.out;
     // Sections in order: failures first (then by name), warnings, passes.
     std::vector<std::string> order;
@@ -77,18 +79,20 @@ TEST(HtmlReportBrowser, ListsComparisonsFailuresFirstSliderWorksScreenshotNotBla
         p = dom.out.find("data-name=\"", p) + 11;
         order.push_back(dom.out.substr(p, dom.out.find('"', p) - p));
     }
-    EXPECT_EQ(order, (std::vector<std::string>{"fail.png", "gone.png", "warn.png", "pass.png"})) << dom.out.substr(0, 2000);
+    EXPECT_EQ(order, (std::vector<std::string>{"fail.png", "gone.png", "warn.png", "pass.png"}))
+        << dom.out.substr(0, 2000);
     for (const char* line : {"section fail.png FAIL slider50=over slider10=under", "section gone.png FAIL no-images",
                              "section warn.png WARN slider50=over slider10=under",
                              "section pass.png PASS slider50=over slider10=under", "selftest done"})
         EXPECT_NE(dom.out.find(line), std::string::npos) << "missing '" << line << "' in the self-test output:\n"
-                                                          << dom.out.substr(dom.out.find("id=\"selftest\""), 600);
+                                                         << dom.out.substr(dom.out.find("id=\"selftest\""), 600);
     EXPECT_NE(dom.out.find("4 comparison(s): 1 passed, 1 warned, 2 failed"), std::string::npos);
 
     // Screenshot: exists, decodes, and is not one flat colour.
     const fs::path shot = dir / "report.png";
-    ProcessRun s = run(chromium(dir / "profile-shot", "--window-size=1200,900 --hide-scrollbars --screenshot=" +
-                                                   shot.string() + " 'file://" + html.string() + "' 2>&1"));
+    ProcessRun s =
+        run(chromium(dir / "profile-shot", "--window-size=1200,900 --hide-scrollbars --screenshot=" + shot.string() +
+                                               " 'file://" + html.string() + "' 2>&1"));
     ASSERT_EQ(s.code, 0) << s.out;
     Result<ImageF> png_shot = read_image(shot);
     ASSERT_TRUE(png_shot.ok()) << (png_shot.ok() ? "" : png_shot.error().message);

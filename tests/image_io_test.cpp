@@ -57,8 +57,7 @@ struct RawPng {
 
 bool write_raw_png(const fs::path& path, const RawPng& raw) {
     FILE* fp = std::fopen(path.c_str(), "wb");
-    if (!fp)
-        return false;
+    if (!fp) return false;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!png || !info || setjmp(png_jmpbuf(png))) {
@@ -67,18 +66,14 @@ bool write_raw_png(const fs::path& path, const RawPng& raw) {
         return false;
     }
     png_init_io(png, fp);
-    png_set_IHDR(png, info, png_uint_32(raw.width), png_uint_32(raw.height), raw.bit_depth,
-                 raw.color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
-    if (!raw.palette.empty())
-        png_set_PLTE(png, info, raw.palette.data(), int(raw.palette.size()));
-    if (!raw.trns.empty())
-        png_set_tRNS(png, info, raw.trns.data(), int(raw.trns.size()), nullptr);
+    png_set_IHDR(png, info, png_uint_32(raw.width), png_uint_32(raw.height), raw.bit_depth, raw.color_type,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (!raw.palette.empty()) png_set_PLTE(png, info, raw.palette.data(), int(raw.palette.size()));
+    if (!raw.trns.empty()) png_set_tRNS(png, info, raw.trns.data(), int(raw.trns.size()), nullptr);
     png_write_info(png, info);
     if (!raw.header_only) {
         const size_t stride = raw.rows.size() / size_t(raw.height);
-        for (int y = 0; y < raw.height; ++y)
-            png_write_row(png, raw.rows.data() + size_t(y) * stride);
+        for (int y = 0; y < raw.height; ++y) png_write_row(png, raw.rows.data() + size_t(y) * stride);
         png_write_end(png, nullptr);
     }
     png_destroy_write_struct(&png, &info);
@@ -94,8 +89,7 @@ class ImageIo : public ::testing::Test {
 protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::path(::testing::TempDir()) /
-               ("glint_image_io_" + std::to_string(::getpid()) + "_" + info->name());
+        dir_ = fs::path(::testing::TempDir()) / ("glint_image_io_" + std::to_string(::getpid()) + "_" + info->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -104,8 +98,7 @@ protected:
     // Names of everything in the test directory, to show that no temporary is left behind.
     std::vector<std::string> listing() const {
         std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(dir_))
-            names.push_back(entry.path().filename().string());
+        for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
         std::sort(names.begin(), names.end());
         return names;
     }
@@ -142,11 +135,11 @@ uint8_t to8(float v, bool srgb = false) { return to_image8(single_pixel(v, v, v,
 
 TEST(ImageConvert, to_image8RoundsToNearestWithTiesUp) {
     EXPECT_EQ(to8(0.0f), 0);
-    EXPECT_EQ(to8(1.0f), 255);  // 255 + 0.5 = 255.5 -> 255
-    EXPECT_EQ(to8(0.5f), 128);  // 127.5 + 0.5 = 128 exactly: the tie goes up
-    EXPECT_EQ(to8(0.25f), 64);  // 63.75 + 0.5 = 64.25 -> 64
-    EXPECT_EQ(to8(0.2f), 51);   // 0.2f = 0.2000000030, *255 = 51.0000008 -> 51
-    EXPECT_EQ(to8(0.1f), 26);   // 0.1f = 0.1000000015, *255 = 25.5000004 -> above the tie -> 26
+    EXPECT_EQ(to8(1.0f), 255); // 255 + 0.5 = 255.5 -> 255
+    EXPECT_EQ(to8(0.5f), 128); // 127.5 + 0.5 = 128 exactly: the tie goes up
+    EXPECT_EQ(to8(0.25f), 64); // 63.75 + 0.5 = 64.25 -> 64
+    EXPECT_EQ(to8(0.2f), 51);  // 0.2f = 0.2000000030, *255 = 51.0000008 -> 51
+    EXPECT_EQ(to8(0.1f), 26);  // 0.1f = 0.1000000015, *255 = 25.5000004 -> above the tie -> 26
 }
 
 TEST(ImageConvert, to_image8HalfStepBoundaries) {
@@ -212,15 +205,14 @@ TEST(ImageConvert, to_imagefDividesBy255) {
     const ImageF out = to_imagef(image);
     ASSERT_EQ(out.rgba.size(), 8u);
     EXPECT_EQ(out.rgba[0], 0.0f);
-    EXPECT_NEAR(out.rgba[1], 0.2f, 1e-7f);        // 51/255 = 0.2
-    EXPECT_NEAR(out.rgba[2], 0.5019608f, 1e-7f);  // 128/255 = 0.50196078
+    EXPECT_NEAR(out.rgba[1], 0.2f, 1e-7f);       // 51/255 = 0.2
+    EXPECT_NEAR(out.rgba[2], 0.5019608f, 1e-7f); // 128/255 = 0.50196078
     EXPECT_EQ(out.rgba[3], 1.0f);
-    EXPECT_NEAR(out.rgba[4], 0.4f, 1e-7f);        // 102/255 = 0.4
-    EXPECT_NEAR(out.rgba[5], 0.8f, 1e-7f);        // 204/255 = 0.8
+    EXPECT_NEAR(out.rgba[4], 0.4f, 1e-7f); // 102/255 = 0.4
+    EXPECT_NEAR(out.rgba[5], 0.8f, 1e-7f); // 204/255 = 0.8
     // And back: every 8-bit value survives to_imagef -> to_image8 unchanged.
     Image8 all(256, 1);
-    for (int i = 0; i < 256; ++i)
-        all.at(i, 0)[0] = all.at(i, 0)[1] = all.at(i, 0)[2] = all.at(i, 0)[3] = uint8_t(i);
+    for (int i = 0; i < 256; ++i) all.at(i, 0)[0] = all.at(i, 0)[1] = all.at(i, 0)[2] = all.at(i, 0)[3] = uint8_t(i);
     EXPECT_EQ(to_image8(to_imagef(all)).rgba, all.rgba);
 }
 
@@ -232,8 +224,8 @@ TEST(ImageConvert, srgbCurveMatchesTheStandard) {
     EXPECT_NEAR(srgb_encode(1.0f), 1.0f, 1e-7f);
     EXPECT_NEAR(srgb_decode(1.0f), 1.0f, 1e-7f);
     // Linear segments.
-    EXPECT_NEAR(srgb_encode(0.002f), 0.02584f, 1e-7f);       // 12.92 * 0.002
-    EXPECT_NEAR(srgb_decode(0.02f), 0.00154799f, 1e-8f);     // 0.02 / 12.92
+    EXPECT_NEAR(srgb_encode(0.002f), 0.02584f, 1e-7f);   // 12.92 * 0.002
+    EXPECT_NEAR(srgb_decode(0.02f), 0.00154799f, 1e-8f); // 0.02 / 12.92
     // The two pieces meet at the threshold: 12.92 * 0.0031308 = 0.0404499.
     EXPECT_NEAR(srgb_encode(0.0031308f), 0.0404499f, 1e-6f);
     EXPECT_NEAR(srgb_encode(0.0031309f), 0.0404512f, 1e-6f); // just into the power segment
@@ -247,8 +239,7 @@ TEST_F(ImageIo, pngRoundTripIsExactAndTopRowFirst) {
     Image8 image(17, 5); // odd width: no accidental row alignment
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < 4; ++c)
-                image.at(x, y)[c] = uint8_t((x * 37 + y * 101 + c * 59) & 0xff);
+            for (int c = 0; c < 4; ++c) image.at(x, y)[c] = uint8_t((x * 37 + y * 101 + c * 59) & 0xff);
     image.at(0, 0)[0] = 255; // top-left marker: must come back at (0, 0)
     image.at(0, 4)[0] = 0;
     const fs::path path = dir_ / "round.png";
@@ -265,8 +256,7 @@ TEST_F(ImageIo, pngRoundTripIsExactAndTopRowFirst) {
 
 TEST_F(ImageIo, pngBytesAreReproducibleAndLevelIsHonoured) {
     Image8 image(32, 32);
-    for (size_t i = 0; i < image.rgba.size(); ++i)
-        image.rgba[i] = uint8_t(i * 7 / 3);
+    for (size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = uint8_t(i * 7 / 3);
     ASSERT_TRUE(write_png(dir_ / "a.png", image).ok());
     ASSERT_TRUE(write_png(dir_ / "b.png", image).ok());
     EXPECT_EQ(read_bytes(dir_ / "a.png"), read_bytes(dir_ / "b.png"));
@@ -300,8 +290,7 @@ TEST_F(ImageIo, png16BitScalesBy65535) {
     raw.bit_depth = 16;
     raw.color_type = PNG_COLOR_TYPE_RGBA;
     // Pixel 0: 65535, 0, 32768, 0x1234; pixel 1: 1, 65534, 257, 65535 (big-endian in the file).
-    raw.rows = {0xff, 0xff, 0x00, 0x00, 0x80, 0x00, 0x12, 0x34,
-                0x00, 0x01, 0xff, 0xfe, 0x01, 0x01, 0xff, 0xff};
+    raw.rows = {0xff, 0xff, 0x00, 0x00, 0x80, 0x00, 0x12, 0x34, 0x00, 0x01, 0xff, 0xfe, 0x01, 0x01, 0xff, 0xff};
     const fs::path path = dir_ / "deep.png";
     ASSERT_TRUE(write_raw_png(path, raw));
     Result<ImageF> img = read_image(path);
@@ -310,8 +299,8 @@ TEST_F(ImageIo, png16BitScalesBy65535) {
     const float* p1 = img->at(1, 0);
     EXPECT_EQ(p0[0], 1.0f);
     EXPECT_EQ(p0[1], 0.0f);
-    EXPECT_NEAR(p0[2], 0.50000763f, 1e-7f); // 32768 / 65535 = 0.500007630
-    EXPECT_NEAR(p0[3], 0.07110704f, 1e-7f); // 4660 / 65535 = 0.071107042
+    EXPECT_NEAR(p0[2], 0.50000763f, 1e-7f);    // 32768 / 65535 = 0.500007630
+    EXPECT_NEAR(p0[3], 0.07110704f, 1e-7f);    // 4660 / 65535 = 0.071107042
     EXPECT_NEAR(p1[0], 1.5259022e-5f, 1e-11f); // 1 / 65535: not truncated to 8 bits (would be 0)
     EXPECT_NEAR(p1[1], 0.99998474f, 1e-7f);    // 65534 / 65535
     EXPECT_NEAR(p1[2], 0.00392157f, 1e-8f);    // 257 / 65535 = 1/255
@@ -329,8 +318,7 @@ TEST_F(ImageIo, png16BitGrayExpandsToOpaqueRgba) {
     ASSERT_TRUE(write_raw_png(path, raw));
     Result<ImageF> img = read_image(path);
     ASSERT_TRUE(img.ok()) << img.error().message;
-    for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(img->at(0, 0)[c], 0.50000763f, 1e-7f);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(img->at(0, 0)[c], 0.50000763f, 1e-7f);
     EXPECT_EQ(img->at(0, 0)[3], 1.0f); // alpha added as 65535
 }
 
@@ -349,8 +337,7 @@ TEST_F(ImageIo, pngGrayAndGrayAlphaExpandToRgba) {
         EXPECT_NEAR(g->at(1, 0)[c], 0.2f, 1e-7f); // 51/255
         EXPECT_EQ(g->at(2, 0)[c], 1.0f);
     }
-    for (int x = 0; x < 3; ++x)
-        EXPECT_EQ(g->at(x, 0)[3], 1.0f);
+    for (int x = 0; x < 3; ++x) EXPECT_EQ(g->at(x, 0)[3], 1.0f);
 
     RawPng ga;
     ga.width = 1;
@@ -360,9 +347,8 @@ TEST_F(ImageIo, pngGrayAndGrayAlphaExpandToRgba) {
     ASSERT_TRUE(write_raw_png(dir_ / "ga.png", ga));
     Result<ImageF> a = read_image(dir_ / "ga.png");
     ASSERT_TRUE(a.ok()) << a.error().message;
-    for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(a->at(0, 0)[c], 0.4f, 1e-7f); // 102/255
-    EXPECT_NEAR(a->at(0, 0)[3], 0.8f, 1e-7f);     // 204/255
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(a->at(0, 0)[c], 0.4f, 1e-7f); // 102/255
+    EXPECT_NEAR(a->at(0, 0)[3], 0.8f, 1e-7f);                             // 204/255
 
     // 1-bit gray: 0b10000000 -> white, black (expanded to 8 bits, 1 -> 255).
     RawPng bits;
@@ -450,8 +436,7 @@ TEST_F(ImageIo, pngHugeDimensionsRejectedBeforeAllocating) {
 
 TEST_F(ImageIo, garbageAndMissingFilesGiveErrors) {
     std::vector<uint8_t> garbage(1000);
-    for (size_t i = 0; i < garbage.size(); ++i)
-        garbage[i] = uint8_t(i * 131 + 7);
+    for (size_t i = 0; i < garbage.size(); ++i) garbage[i] = uint8_t(i * 131 + 7);
     write_bytes(dir_ / "garbage.png", garbage);
     expect_input_error(dir_ / "garbage.png", "unsupported image format");
 
@@ -472,15 +457,28 @@ TEST_F(ImageIo, garbageAndMissingFilesGiveErrors) {
 
 TEST_F(ImageIo, pfmRoundTripIsExact) {
     ImageF image(3, 2);
-    const float values[18] = {0.0f,    -1.5f,   1e30f,  -3.5e20f, 0.1f,  65504.0f,
-                              1e-40f, /* denormal */ 2.0f, -0.0f, 123456.789f, 1.0f, 0.5f,
-                              std::numeric_limits<float>::infinity(), 7.0f, -7.0f, 3.25f,
-                              std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest()};
+    const float values[18] = {0.0f,
+                              -1.5f,
+                              1e30f,
+                              -3.5e20f,
+                              0.1f,
+                              65504.0f,
+                              1e-40f,
+                              /* denormal */ 2.0f,
+                              -0.0f,
+                              123456.789f,
+                              1.0f,
+                              0.5f,
+                              std::numeric_limits<float>::infinity(),
+                              7.0f,
+                              -7.0f,
+                              3.25f,
+                              std::numeric_limits<float>::max(),
+                              std::numeric_limits<float>::lowest()};
     int k = 0;
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 3; ++x) {
-            for (int c = 0; c < 3; ++c)
-                image.at(x, y)[c] = values[k++];
+            for (int c = 0; c < 3; ++c) image.at(x, y)[c] = values[k++];
             image.at(x, y)[3] = 0.25f; // dropped by PFM
         }
     const fs::path path = dir_ / "round.pfm";
@@ -529,8 +527,8 @@ TEST_F(ImageIo, pfmReadsBigEndianAndGrayscale) {
     // Big-endian (positive scale) RGB 1x2: top row (0.5, 1, 2), bottom row (-1, 0, 4), stored
     // bottom row first. 0.5 = 3F000000, 1 = 3F800000, 2 = 40000000, -1 = BF800000, 4 = 40800000.
     std::string be = "PF\n1 2\n1.0\n";
-    const uint8_t be_payload[24] = {0xbf, 0x80, 0, 0, 0, 0, 0, 0, 0x40, 0x80, 0, 0,
-                                    0x3f, 0, 0, 0, 0x3f, 0x80, 0, 0, 0x40, 0, 0, 0};
+    const uint8_t be_payload[24] = {0xbf, 0x80, 0, 0, 0,    0,    0, 0, 0x40, 0x80, 0, 0,
+                                    0x3f, 0,    0, 0, 0x3f, 0x80, 0, 0, 0x40, 0,    0, 0};
     be.append(reinterpret_cast<const char*>(be_payload), 24);
     write_text(dir_ / "be.pfm", be);
     Result<ImageF> a = read_image(dir_ / "be.pfm");
@@ -562,16 +560,16 @@ TEST_F(ImageIo, pfmReadsBigEndianAndGrayscale) {
 TEST_F(ImageIo, pfmRejectsBadHeaders) {
     const std::string pixel(12, '\0'); // one RGB pixel
     const std::vector<std::string> headers = {
-        "PG\n1 1\n-1\n",    // unknown identifier
-        "PF1 1\n-1\n",      // no whitespace after the identifier
-        "PF\n-1 1\n-1\n",   // negative width
-        "PF\n0 1\n-1\n",    // zero width
-        "PF\n1x 1\n-1\n",   // junk in the width
-        "PF\n1 1\n0\n",     // zero scale: no byte order
-        "PF\n1 1\nabc\n",   // scale not a number
-        "PF\n1 1\n-1.0x\n", // junk after the scale
-        "PF\n1 1\nnan\n",   // NaN scale
-        "PF\n1 1\n-1",      // no whitespace after the scale
+        "PG\n1 1\n-1\n",          // unknown identifier
+        "PF1 1\n-1\n",            // no whitespace after the identifier
+        "PF\n-1 1\n-1\n",         // negative width
+        "PF\n0 1\n-1\n",          // zero width
+        "PF\n1x 1\n-1\n",         // junk in the width
+        "PF\n1 1\n0\n",           // zero scale: no byte order
+        "PF\n1 1\nabc\n",         // scale not a number
+        "PF\n1 1\n-1.0x\n",       // junk after the scale
+        "PF\n1 1\nnan\n",         // NaN scale
+        "PF\n1 1\n-1",            // no whitespace after the scale
         "PF\n1234567890 1\n-1\n", // too many digits to be a sane width
     };
     int i = 0;

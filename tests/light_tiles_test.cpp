@@ -145,8 +145,9 @@ TEST(LightTiles, PlanCoversTheImageExactlyOnceAndDropsOnlyUnreachingLights) {
 
 TEST(LightTiles, SceneWithoutLocalLightsIsNotSplit) {
     Scene s = load("scenes/bench_sphere.json", 128);
-    s.lights.erase(std::remove_if(s.lights.begin(), s.lights.end(), [](const Light& l) { return l.type == LightType::spot; }),
-                   s.lights.end());
+    s.lights.erase(
+        std::remove_if(s.lights.begin(), s.lights.end(), [](const Light& l) { return l.type == LightType::spot; }),
+        s.lights.end());
     WorldMesh w = build_world(s);
     LightTilePlan plan =
         plan_light_tiles(w, punctual_lights(s.lights), s.materials, view_projection(s), 128, 128, {32, 0.0});

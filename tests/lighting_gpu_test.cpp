@@ -87,8 +87,12 @@ PunctualLight random_light(Rng& rng, int kind) {
     l.position = random_unit(rng) * rng.uniform(0.3, 8.0);
     l.attenuation = dvec3(rng.uniform(0.2, 1.0), rng.uniform(0, 0.5), rng.uniform(0, 0.2));
     switch (kind) {
-    case 0: l.kind = PunctualKind::directional; break;
-    case 1: l.kind = PunctualKind::point; break;
+    case 0:
+        l.kind = PunctualKind::directional;
+        break;
+    case 1:
+        l.kind = PunctualKind::point;
+        break;
     case 2: // point with a glTF range window
         l.kind = PunctualKind::point;
         l.attenuation = dvec3(0, 0, 1);
@@ -273,7 +277,10 @@ TEST(LightingGpu, GlslMatchesCppReferenceOnRandomAndEdgeCases) {
         }
         if (!ok && c.near_cone_edge) {
             Case other = c;
-            other.light.cos_cutoff = c.light.cos_cutoff + (glm::dot(-glm::normalize(c.light.position - c.P), c.light.direction) >= c.light.cos_cutoff ? 1e-4 : -1e-4);
+            other.light.cos_cutoff =
+                c.light.cos_cutoff +
+                (glm::dot(-glm::normalize(c.light.position - c.P), c.light.direction) >= c.light.cos_cutoff ? 1e-4
+                                                                                                            : -1e-4);
             double e2;
             if (close(reference(other, c.specular), got[i], &e2)) ok = true, err = e2, ++accepted_other_side;
         }

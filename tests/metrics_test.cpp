@@ -45,7 +45,7 @@ TEST(Metrics, SinglePixelOffByHalfGivesHandComputedValues) {
     EXPECT_EQ(m.compared_pixels, 16u);
     EXPECT_DOUBLE_EQ(m.channel[1].mean_abs, 0.5 / 16);
     EXPECT_DOUBLE_EQ(m.channel[1].max_abs, 0.5);
-    EXPECT_DOUBLE_EQ(m.channel[1].rmse, std::sqrt(0.25 / 16)); // 0.125
+    EXPECT_DOUBLE_EQ(m.channel[1].rmse, std::sqrt(0.25 / 16));    // 0.125
     EXPECT_NEAR(m.channel[1].psnr, 10 * std::log10(64.0), 1e-12); // 18.0618 dB
     EXPECT_EQ(m.channel[0].max_abs, 0.0);
     EXPECT_TRUE(std::isinf(m.channel[0].psnr));
@@ -105,7 +105,7 @@ TEST(Metrics, BitwiseEqualNanAndInfAreNoDifferenceOthersAreMismatches) {
     EXPECT_EQ(same.nonfinite_pixels, 0u);
     EXPECT_EQ(same.overall.max_abs, 0.0);
 
-    b.at(2, 0)[2] = nan; // NaN vs 0.5
+    b.at(2, 0)[2] = nan;  // NaN vs 0.5
     b.at(3, 0)[0] = -inf; // -Inf vs 0.5
     const Metrics m = compute_metrics(a, b);
     EXPECT_EQ(m.nonfinite_pixels, 2u);
@@ -179,7 +179,7 @@ Metrics with_counts(uint64_t compared, uint64_t over_fail, uint64_t over_hard) {
 
 TEST(DiffPolicy, LargerOfPercentAndPixelAllowanceWins) {
     DiffPolicy p;
-    p.fail.percent = 1.0;          // 1% of 1000 = 10 pixels
+    p.fail.percent = 1.0; // 1% of 1000 = 10 pixels
     p.fail.allowed_pixels = 20;
     EXPECT_EQ(evaluate(p, with_counts(1000, 20, 0)).code, DiffCode::pass);
     EXPECT_EQ(evaluate(p, with_counts(1000, 21, 0)).code, DiffCode::fail);

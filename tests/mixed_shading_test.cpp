@@ -156,8 +156,10 @@ TEST(MixedShading, BadPerObjectChoicesNameTheField) {
         return s ? std::string() : s.error().message;
     };
     EXPECT_NE(bad(R"({"shape": {"type": "sphere"}, "shading": "toon"})").find("objects[0].shading"), std::string::npos);
-    EXPECT_NE(bad(R"({"shape": {"type": "sphere"}, "tessellation": 0})").find("objects[0].tessellation"), std::string::npos);
-    EXPECT_NE(bad(R"({"shape": {"type": "sphere"}, "tessellation": 5000})").find("objects[0].tessellation"), std::string::npos);
+    EXPECT_NE(bad(R"({"shape": {"type": "sphere"}, "tessellation": 0})").find("objects[0].tessellation"),
+              std::string::npos);
+    EXPECT_NE(bad(R"({"shape": {"type": "sphere"}, "tessellation": 5000})").find("objects[0].tessellation"),
+              std::string::npos);
 }
 
 } // namespace

@@ -24,19 +24,20 @@ using test::run_cli;
 class ModelCli : public ::testing::Test {
 protected:
     fs::path dir;
-    void SetUp() override {
-        dir = test::fresh_test_dir("model-cli-");
-    }
+    void SetUp() override { dir = test::fresh_test_dir("model-cli-"); }
     // Renders the model file `name` with `bytes`, expecting exit 65 (bad input), the file's name and every
     // needle in the message, and no output.
-    void expect_rejected(const std::string& name, const std::string& bytes, std::initializer_list<std::string> needles) {
+    void expect_rejected(const std::string& name, const std::string& bytes,
+                         std::initializer_list<std::string> needles) {
         fs::path model = dir / name;
         test::write_file(model, bytes);
         fs::path out = dir / "out.png";
         CliRun r = run_cli("render " + model.string() + " -o " + out.string() + " --size 32x32");
         EXPECT_EQ(r.code, 2) << r.out;
-        EXPECT_NE(r.out.find("glint: " + model.string()), std::string::npos) << "message should name the file: " << r.out;
-        for (const std::string& n : needles) EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
+        EXPECT_NE(r.out.find("glint: " + model.string()), std::string::npos)
+            << "message should name the file: " << r.out;
+        for (const std::string& n : needles)
+            EXPECT_NE(r.out.find(n), std::string::npos) << "missing '" << n << "' in: " << r.out;
         EXPECT_FALSE(fs::exists(out)) << "no partial output";
     }
 };
@@ -58,7 +59,8 @@ TEST_F(ModelCli, RendersLightsSpotWithoutValidationMessages) {
 
 TEST_F(ModelCli, RendersAnObjWithTheDefaultRig) {
     fs::path out = dir / "cube.png";
-    CliRun r = run_cli("render " + test::source_path("tests/data/obj/cube.obj") + " -o " + out.string() + " --size 64x64");
+    CliRun r =
+        run_cli("render " + test::source_path("tests/data/obj/cube.obj") + " -o " + out.string() + " --size 64x64");
     EXPECT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("3 lights"), std::string::npos) << r.out;
     EXPECT_TRUE(fs::exists(out));
@@ -95,13 +97,15 @@ TEST_F(ModelCli, RejectsAccessorPastItsBuffer) {
     b.doc["accessors"][0]["count"] = 4; // 4 VEC3 floats = 48 bytes in a 36-byte bufferView
     expect_rejected("past.gltf", b.gltf(),
                     {"meshes[0].primitives[0].attributes.POSITION (accessors[0]): reads past the end of its "
-                     "bufferView", "bufferViews[0] has 36"});
+                     "bufferView",
+                     "bufferViews[0] has 36"});
 }
 
 TEST_F(ModelCli, RejectsBufferViewPastItsBuffer) {
     test::GltfBuilder b = triangle();
     b.doc["bufferViews"][0]["byteOffset"] = 1000;
-    expect_rejected("view.gltf", b.gltf(), {"bufferViews[0]: byteOffset 1000 + byteLength 36 is past the end of buffers[0]"});
+    expect_rejected("view.gltf", b.gltf(),
+                    {"bufferViews[0]: byteOffset 1000 + byteLength 36 is past the end of buffers[0]"});
 }
 
 TEST_F(ModelCli, RejectsNanPositions) {
@@ -130,14 +134,16 @@ TEST_F(ModelCli, RejectsUnknownLightType) {
 
 TEST_F(ModelCli, RejectsBadSpotCone) {
     test::GltfBuilder b = triangle();
-    b.doc["extensions"] = {{"KHR_lights_punctual",
-                            {{"lights", {{{"type", "spot"}, {"spot", {{"innerConeAngle", 0.8}, {"outerConeAngle", 0.5}}}}}}}}};
+    b.doc["extensions"] = {
+        {"KHR_lights_punctual",
+         {{"lights", {{{"type", "spot"}, {"spot", {{"innerConeAngle", 0.8}, {"outerConeAngle", 0.5}}}}}}}}};
     expect_rejected("cone.gltf", b.gltf(), {"lights[0].spot.innerConeAngle: must be in [0, outerConeAngle)"});
 }
 
 TEST_F(ModelCli, RejectsTruncatedGlb) {
     std::string glb = triangle().glb();
-    expect_rejected("short.glb", glb.substr(0, 40), {"short.glb: the header's length", "is more than the file's 40 bytes"});
+    expect_rejected("short.glb", glb.substr(0, 40),
+                    {"short.glb: the header's length", "is more than the file's 40 bytes"});
     expect_rejected("magic.glb", "not a glb file at all, just text", {"no 'glTF' magic"});
 }
 
@@ -227,7 +233,8 @@ TEST_F(ModelCli, WarnsOnceNamingTheExtensionsItDoesNotApply) {
     fs::path out = dir / "clearcoat.png";
     CliRun r = run_cli("render " + clearcoat.string() + " -o " + out.string() + " --size 32x32");
     EXPECT_EQ(r.code, 0) << r.out;
-    const std::string line = "glint: " + clearcoat.string() + ": warning: extensions not applied: KHR_materials_clearcoat\n";
+    const std::string line =
+        "glint: " + clearcoat.string() + ": warning: extensions not applied: KHR_materials_clearcoat\n";
     size_t at = r.out.find(line);
     EXPECT_NE(at, std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("KHR_materials_clearcoat", at + line.size()), std::string::npos) << "once: " << r.out;

@@ -104,7 +104,7 @@ TEST(ModelLoading, BoxAppliesItsNodeMatrixAndMapsItsMaterial) {
     const Material& mat = m.materials[o.material];
     expect_vec3(mat.kd, dvec3(0.8, 0, 0), 1e-6);
     expect_vec3(mat.ka, mat.kd);
-    expect_vec3(mat.ks, mat.kd); // fully metallic: the base colour
+    expect_vec3(mat.ks, mat.kd);   // fully metallic: the base colour
     EXPECT_EQ(mat.shininess, 1.0); // 2/1^4 - 2 = 0, clamped to 1
 }
 
@@ -201,7 +201,7 @@ TEST(ModelLoading, SpotConeEdgesAreWhereTheSpecPutsThem) {
     EXPECT_NEAR(red.outer_cone_deg, outer * 180 / pi, 1e-9);
     expect_vec3(red.position, dvec3(2, 5, 0));
     expect_vec3(red.direction, dvec3(0, -1, 0)); // the node's -Z after its -90 degree turn about X
-    EXPECT_EQ(red.range, 0);                   // absent: no window
+    EXPECT_EQ(red.range, 0);                     // absent: no window
     EXPECT_EQ(m.lights[2].range, 40);
 
     // A point on the plane seen from the light at angle g off the axis.
@@ -273,12 +273,17 @@ TEST(ModelLoading, BinaryGltfLoadsFromItsBinChunk) {
 TEST(ModelLoading, UsesTheFirstPlacedCameraOrTheOneAskedFor) {
     test::GltfBuilder b;
     b.triangle();
-    b.doc["cameras"] = {{{"type", "perspective"}, {"name", "front"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"zfar", 50}}}},
-                        {{"type", "orthographic"}, {"name", "ortho"}, {"orthographic", {{"xmag", 3}, {"ymag", 2}, {"znear", 0}, {"zfar", 10}}}},
-                        {{"type", "perspective"}, {"name", "side"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.2}}}}};
+    b.doc["cameras"] = {
+        {{"type", "perspective"}, {"name", "front"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"zfar", 50}}}},
+        {{"type", "orthographic"},
+         {"name", "ortho"},
+         {"orthographic", {{"xmag", 3}, {"ymag", 2}, {"znear", 0}, {"zfar", 10}}}},
+        {{"type", "perspective"}, {"name", "side"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.2}}}}};
     b.doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
-    b.doc["nodes"].push_back({{"camera", 1}, {"translation", {0, 4, 0}}, {"rotation", {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)}}});
-    b.doc["nodes"].push_back({{"camera", 2}, {"translation", {5, 0, 0}}, {"rotation", {0, std::sqrt(0.5), 0, std::sqrt(0.5)}}});
+    b.doc["nodes"].push_back(
+        {{"camera", 1}, {"translation", {0, 4, 0}}, {"rotation", {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)}}});
+    b.doc["nodes"].push_back(
+        {{"camera", 2}, {"translation", {5, 0, 0}}, {"rotation", {0, std::sqrt(0.5), 0, std::sqrt(0.5)}}});
     b.doc["scenes"][0]["nodes"] = {0, 1, 2, 3};
     fs::path p = scratch("cameras") / "c.gltf";
     test::write_file(p, b.gltf());
@@ -325,10 +330,13 @@ TEST(ModelLoading, OrthographicCameraFieldsAreCheckedByName) {
         nlohmann::json ortho;
         const char* message;
     } cases[] = {
-        {{{"xmag", 0}, {"ymag", 1}, {"znear", 0}, {"zfar", 10}}, "cameras[0].orthographic.xmag: must be finite and not 0"},
-        {{{"xmag", 1}, {"ymag", 0}, {"znear", 0}, {"zfar", 10}}, "cameras[0].orthographic.ymag: must be finite and not 0"},
+        {{{"xmag", 0}, {"ymag", 1}, {"znear", 0}, {"zfar", 10}},
+         "cameras[0].orthographic.xmag: must be finite and not 0"},
+        {{{"xmag", 1}, {"ymag", 0}, {"znear", 0}, {"zfar", 10}},
+         "cameras[0].orthographic.ymag: must be finite and not 0"},
         {{{"xmag", 1}, {"ymag", 1}, {"znear", -1}, {"zfar", 10}}, "cameras[0].orthographic.znear: must be >= 0"},
-        {{{"xmag", 1}, {"ymag", 1}, {"znear", 2}, {"zfar", 1}}, "cameras[0].orthographic.zfar: must be finite and > znear"},
+        {{{"xmag", 1}, {"ymag", 1}, {"znear", 2}, {"zfar", 1}},
+         "cameras[0].orthographic.zfar: must be finite and > znear"},
     };
     for (const Case& c : cases) {
         test::GltfBuilder b;
@@ -367,9 +375,8 @@ TEST(ModelLoading, SparseAccessorsMoveTheVerticesTheyName) {
     int zi = z.view(std::vector<uint16_t>{1, 2});
     int zv = z.view(std::vector<float>{3, 0, 0, 0, 3, 0});
     z.doc["accessors"][0].erase("bufferView");
-    z.doc["accessors"][0]["sparse"] = {{"count", 2},
-                                       {"indices", {{"bufferView", zi}, {"componentType", 5123}}},
-                                       {"values", {{"bufferView", zv}}}};
+    z.doc["accessors"][0]["sparse"] = {
+        {"count", 2}, {"indices", {{"bufferView", zi}, {"componentType", 5123}}}, {"values", {{"bufferView", zv}}}};
     fs::path q = scratch("sparse") / "zeros.gltf";
     test::write_file(q, z.gltf());
     Model n = load_ok(q);
@@ -387,7 +394,8 @@ TEST(ModelLoading, ExtensionsItDoesNotApplyAreNamedInOneWarning) {
     if (!fs::exists(clearcoat)) GTEST_SKIP() << clearcoat << " is not installed (assimp-testmodels)";
     Model m = load_ok(clearcoat);
     int named = 0;
-    for (const std::string& w : m.warnings) named += Contains(w, "extensions not applied: KHR_materials_clearcoat") ? 1 : 0;
+    for (const std::string& w : m.warnings)
+        named += Contains(w, "extensions not applied: KHR_materials_clearcoat") ? 1 : 0;
     EXPECT_EQ(named, 1);
 
     // One used on an object but missing from extensionsUsed is named too, and marked; applied
@@ -395,8 +403,9 @@ TEST(ModelLoading, ExtensionsItDoesNotApplyAreNamedInOneWarning) {
     test::GltfBuilder b;
     b.triangle();
     b.doc["extensionsUsed"] = {"KHR_materials_emissive_strength", "EXT_meshopt_compression"};
-    b.doc["materials"] = {{{"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2}}},
-                                           {"KHR_materials_sheen", nlohmann::json::object()}}}}};
+    b.doc["materials"] = {{{"extensions",
+                            {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2}}},
+                             {"KHR_materials_sheen", nlohmann::json::object()}}}}};
     b.doc["meshes"][0]["primitives"][0]["material"] = 0;
     fs::path p = scratch("extensions") / "e.gltf";
     test::write_file(p, b.gltf());
@@ -415,7 +424,8 @@ TEST(ModelLoading, SceneFilePassesAPlacedModelsWarningsOnOnce) {
     b.doc["extensionsUsed"] = {"KHR_materials_sheen"};
     fs::path dir = scratch("scene-warnings");
     test::write_file(dir / "m.gltf", b.gltf());
-    test::write_file(dir / "s.json", R"({"objects": [{"mesh": "m.gltf"}, {"mesh": "m.gltf", "translate": [2, 0, 0]}]})");
+    test::write_file(dir / "s.json",
+                     R"({"objects": [{"mesh": "m.gltf"}, {"mesh": "m.gltf", "translate": [2, 0, 0]}]})");
     std::vector<std::string> warnings;
     Result<Scene> s = load_scene_file(dir / "s.json", LoadOptions{}, &warnings);
     ASSERT_TRUE(s.ok()) << s.error().message;
@@ -426,9 +436,12 @@ TEST(ModelLoading, SceneFilePassesAPlacedModelsWarningsOnOnce) {
 TEST(ModelLoading, MaterialFactorsMapToThePhongCoefficients) {
     test::GltfBuilder b;
     b.triangle();
-    b.doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}, {"metallicFactor", 0.5}, {"roughnessFactor", 0.5}}},
-                           {"emissiveFactor", {0.1, 0.2, 0.3}},
-                           {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0.5}, {"specularColorFactor", {1, 0.5, 0}}}}}}}};
+    b.doc["materials"] = {
+        {{"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}, {"metallicFactor", 0.5}, {"roughnessFactor", 0.5}}},
+         {"emissiveFactor", {0.1, 0.2, 0.3}},
+         {"extensions",
+          {{"KHR_materials_specular", {{"specularFactor", 0.5}, {"specularColorFactor", {1, 0.5, 0}}}}}}}};
     b.doc["meshes"][0]["primitives"][0]["material"] = 0;
     fs::path p = scratch("material") / "m.gltf";
     test::write_file(p, b.gltf());
@@ -479,8 +492,9 @@ TEST(ModelLoading, AMissingImageThatAMaterialUsesIsAnErrorNamingIt) {
 TEST(ModelLoading, RejectsBufferUrisThatLeaveTheFolderInAnySpelling) {
     fs::path dir = scratch("uris");
     test::write_file(dir.parent_path() / "model-uris-secret.bin", std::string(36, '\0'));
-    for (const char* uri : {"../model-uris-secret.bin", "%2e%2e/model-uris-secret.bin", "sub/../../model-uris-secret.bin",
-                            "/etc/passwd", "file:///etc/passwd", "http://example.com/x.bin", "C:x.bin", "a\\..\\..\\x.bin"}) {
+    for (const char* uri :
+         {"../model-uris-secret.bin", "%2e%2e/model-uris-secret.bin", "sub/../../model-uris-secret.bin", "/etc/passwd",
+          "file:///etc/passwd", "http://example.com/x.bin", "C:x.bin", "a\\..\\..\\x.bin"}) {
         test::GltfBuilder b;
         b.triangle();
         b.doc["buffers"] = {{{"byteLength", 36}, {"uri", uri}}};
@@ -503,7 +517,7 @@ TEST(ModelLoading, RejectsABufferBehindASymbolicLinkOutOfTheFolder) {
     b.doc["buffers"] = {{{"byteLength", 36}, {"uri", "link/x.bin"}}};
     test::write_file(root / "model" / "m.gltf", b.gltf());
     EXPECT_TRUE(Contains(error_of(root / "model" / "m.gltf"), "buffers[0].uri: cannot open \"link/x.bin\": resolves "
-                                                             "outside the model's folder through a symbolic link"));
+                                                              "outside the model's folder through a symbolic link"));
 }
 
 TEST(ModelLoading, LoadsAnExternalBufferInsideTheFolder) {
@@ -544,12 +558,31 @@ TEST(ModelLoading, SurvivesMutatedFilesWithAnAnswer) {
     // that names the file: never crash, hang or read out of bounds (run under ASan in CI).
     fs::path dir = scratch("mutations");
     test::Rng rng(3);
-    const int64_t values[] = {-1, 0, 1, 2, 3, 4, 5, 6, 7, 12, 36, 255, 5121, 5123, 5125, 5126, 65535,
-                              int64_t(1) << 31, int64_t(1) << 32, int64_t(1) << 62};
-    const char* fields[][2] = {{"accessors", "count"}, {"accessors", "byteOffset"}, {"accessors", "bufferView"},
-                               {"accessors", "componentType"}, {"bufferViews", "byteOffset"},
-                               {"bufferViews", "byteLength"}, {"bufferViews", "byteStride"}, {"bufferViews", "buffer"},
-                               {"nodes", "mesh"}, {"buffers", "byteLength"}};
+    const int64_t values[] = {-1,
+                              0,
+                              1,
+                              2,
+                              3,
+                              4,
+                              5,
+                              6,
+                              7,
+                              12,
+                              36,
+                              255,
+                              5121,
+                              5123,
+                              5125,
+                              5126,
+                              65535,
+                              int64_t(1) << 31,
+                              int64_t(1) << 32,
+                              int64_t(1) << 62};
+    const char* fields[][2] = {
+        {"accessors", "count"},         {"accessors", "byteOffset"},   {"accessors", "bufferView"},
+        {"accessors", "componentType"}, {"bufferViews", "byteOffset"}, {"bufferViews", "byteLength"},
+        {"bufferViews", "byteStride"},  {"bufferViews", "buffer"},     {"nodes", "mesh"},
+        {"buffers", "byteLength"}};
     for (int round = 0; round < 300; ++round) {
         test::GltfBuilder b;
         b.triangle();
@@ -602,7 +635,7 @@ TEST(ModelLoading, ObjQuadStaysOneQuad) {
     ASSERT_EQ(mesh.face_count(), 1u);
     EXPECT_EQ(mesh.face_size(0), 4u);
     EXPECT_TRUE(mesh.normals.empty());
-    EXPECT_EQ(m.objects[0].normals, NormalMode::face); // no normals, no `s 1`: flat
+    EXPECT_EQ(m.objects[0].normals, NormalMode::face);              // no normals, no `s 1`: flat
     expect_vec3(m.materials[m.objects[0].material].kd, dvec3(0.8)); // no material: glint's default
 }
 
@@ -783,7 +816,8 @@ TEST(ModelLoading, CameraAutoFramesEveryObjectOfTheScene) {
     // --camera auto keeps the file's view direction (here straight from the front) and projection.
     LoadOptions o;
     o.camera.pick = CameraRequest::Pick::automatic;
-    Result<Scene> f = parse_scene("{\"camera\": {\"projection\": \"orthographic\"}, " + objects + "}", "a.json", ".", o);
+    Result<Scene> f =
+        parse_scene("{\"camera\": {\"projection\": \"orthographic\"}, " + objects + "}", "a.json", ".", o);
     ASSERT_TRUE(f.ok()) << f.error().message;
     EXPECT_EQ(f->camera.projection, Projection::orthographic);
     expect_vec3(glm::normalize(f->camera.eye - f->camera.target), dvec3(0, 0, 1), 1e-12);
@@ -802,8 +836,8 @@ TEST(ModelLoading, CameraFlagsOverrideTheFileAndNameThemselvesWhenTheyClash) {
     LoadOptions o;
     o.camera.eye = dvec3(1, 2, 3);
     o.camera.fov_y_deg = 30;
-    Result<Scene> s = parse_scene(R"({"camera": {"projection": "orthographic"}, "objects": [{"shape": {"type": "sphere"}}]})",
-                                  "a.json", ".", o);
+    Result<Scene> s = parse_scene(
+        R"({"camera": {"projection": "orthographic"}, "objects": [{"shape": {"type": "sphere"}}]})", "a.json", ".", o);
     ASSERT_TRUE(s.ok()) << s.error().message;
     expect_vec3(s->camera.eye, dvec3(1, 2, 3), 0);
     EXPECT_EQ(s->camera.fov_y_deg, 30);
@@ -826,9 +860,12 @@ TEST(ModelLoading, CameraFlagPicksACameraOfTheFirstPlacedModel) {
     test::GltfBuilder b;
     b.triangle();
     b.doc["cameras"] = {{{"type", "perspective"}, {"name", "front"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}},
-                        {{"type", "orthographic"}, {"name", "top"}, {"orthographic", {{"xmag", 2}, {"ymag", 2}, {"znear", 0}, {"zfar", 20}}}}};
+                        {{"type", "orthographic"},
+                         {"name", "top"},
+                         {"orthographic", {{"xmag", 2}, {"ymag", 2}, {"znear", 0}, {"zfar", 20}}}}};
     b.doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 5}}});
-    b.doc["nodes"].push_back({{"camera", 1}, {"translation", {0, 5, 0}}, {"rotation", {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)}}});
+    b.doc["nodes"].push_back(
+        {{"camera", 1}, {"translation", {0, 5, 0}}, {"rotation", {-std::sqrt(0.5), 0, 0, std::sqrt(0.5)}}});
     b.doc["scenes"][0]["nodes"] = {0, 1, 2};
     fs::path dir = scratch("scene-camera-flag");
     test::write_file(dir / "m.gltf", b.gltf());
@@ -841,8 +878,8 @@ TEST(ModelLoading, CameraFlagPicksACameraOfTheFirstPlacedModel) {
     ASSERT_TRUE(s.ok()) << s.error().message;
     EXPECT_EQ(s->camera.projection, Projection::orthographic);
     expect_vec3(s->camera.eye, dvec3(1, 10, 0), 1e-12); // placed by the object's transform
-    EXPECT_NEAR(s->camera.ymag, 4, 1e-12);               // and scaled with it
-    EXPECT_EQ(s->lights.size(), 3u);                     // the rig, in that camera's frame
+    EXPECT_NEAR(s->camera.ymag, 4, 1e-12);              // and scaled with it
+    EXPECT_EQ(s->lights.size(), 3u);                    // the rig, in that camera's frame
     expect_vec3(s->lights[0].direction, default_light_rig(s->camera)[0].direction, 0);
 
     o.camera.pick = CameraRequest::Pick::index;

@@ -46,11 +46,13 @@ struct GltfBuilder {
         while (bin.size() % 4) bin += '\0';
         size_t offset = bin.size();
         bin.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-        doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
+        doc["bufferViews"].push_back(
+            {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
         return int(doc["bufferViews"].size() - 1);
     }
     int accessor(int view, int component_type, size_t count, const char* type) {
-        doc["accessors"].push_back({{"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}});
+        doc["accessors"].push_back(
+            {{"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}});
         return int(doc["accessors"].size() - 1);
     }
     int positions(const std::vector<float>& xyz) { return accessor(view(xyz), 5126, xyz.size() / 3, "VEC3"); }
@@ -74,8 +76,8 @@ struct GltfBuilder {
     std::string gltf() const {
         nlohmann::json d = doc;
         if (!d.contains("buffers")) {
-            d["buffers"] = {{{"byteLength", bin.size()},
-                             {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
+            d["buffers"] = {
+                {{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
         }
         return d.dump(2);
     }

@@ -137,7 +137,7 @@ TEST(MotionPath, ObjectTurnsAboutItsOwnOriginAndIsTranslated) {
     ASSERT_TRUE(check_motion(s, p).ok());
     dmat4 m = scene_at_frame(s, p, 2).objects[0].transform;
     dvec3 origin = dvec3(m * glm::dvec4(0, 0, 0, 1)), x_axis = dvec3(m * glm::dvec4(1, 0, 0, 1)) - origin;
-    EXPECT_NEAR(glm::length(origin - dvec3(2, 0, 4)), 0, 1e-12); // translated, not swung about the world origin
+    EXPECT_NEAR(glm::length(origin - dvec3(2, 0, 4)), 0, 1e-12);  // translated, not swung about the world origin
     EXPECT_NEAR(glm::length(x_axis - dvec3(0, 0, -1)), 0, 1e-12); // +X turned 90 deg about +Y
 }
 
@@ -184,8 +184,8 @@ std::vector<StabilitySummary> study(const Scene& scene, const MotionPath& path, 
         std::printf("  %-8s L%-3d flicker rms %6.2f max %6.2f swing %6.2f  pos rms %6.2f  step rms %6.2f  edge %5.2f"
                     "  crawl %5.2f  flash max %6.2f\n",
                     shading_name(o.configs[i].shading), o.configs[i].tessellation, out[i].flicker_rms,
-                    out[i].flicker_max, out[i].peak_swing, out[i].position_rms, out[i].step_rms, out[i].edge_offset_mean, out[i].crawl_rms,
-                    out[i].flash_max);
+                    out[i].flicker_max, out[i].peak_swing, out[i].position_rms, out[i].step_rms,
+                    out[i].edge_offset_mean, out[i].crawl_rms, out[i].flash_max);
     return out;
 }
 

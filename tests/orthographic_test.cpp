@@ -84,8 +84,8 @@ TEST(OrthographicCamera, PixelRaysAreParallelAndSpanTheView) {
         Ray r = pixel_ray(c, w, h, x, y);
         EXPECT_NEAR(glm::length(r.direction - forward), 0, 1e-15);
         dvec3 d = r.origin - c.eye;
-        EXPECT_NEAR(glm::dot(d, forward), 0.5, 1e-12);                             // on the near plane
-        EXPECT_NEAR(glm::dot(d, right), (2 * x / w - 1) * 2 * c.ymag, 1e-12);       // xmag 0: ymag x aspect
+        EXPECT_NEAR(glm::dot(d, forward), 0.5, 1e-12);                        // on the near plane
+        EXPECT_NEAR(glm::dot(d, right), (2 * x / w - 1) * 2 * c.ymag, 1e-12); // xmag 0: ymag x aspect
         EXPECT_NEAR(glm::dot(d, up), (1 - 2 * y / h) * c.ymag, 1e-12);
     }
     c.xmag = 0.5; // given: the view is 1 wide whatever the image

@@ -64,9 +64,7 @@ protected:
                 {"gallery " + (dir / "gallery.json").string() + " --out " + t, 2},
                 {"diff " + png + " " + png + " --out " + t, 73}};
     }
-    void make_reference_png() {
-        ASSERT_TRUE(write_png(dir / "a.png", Image8(16, 16)).ok());
-    }
+    void make_reference_png() { ASSERT_TRUE(write_png(dir / "a.png", Image8(16, 16)).ok()); }
 };
 
 // The finding: `glint gallery --out /dev/full` replaced the device node with a PNG (as root).
@@ -92,7 +90,8 @@ TEST_F(OutputSafety, EveryCommandRefusesFifoDirectoryAndOutsideSymlink) {
     std::ofstream(outside) << "keep me";
     fs::create_symlink(outside, link);
     const std::vector<std::pair<fs::path, std::string>> targets = {
-        {fifo, "it is a FIFO"}, {folder, "it is a directory"},
+        {fifo, "it is a FIFO"},
+        {folder, "it is a directory"},
         {link, "it is a symbolic link to " + outside.string() + ", outside the output folder"}};
     for (const auto& [target, why] : targets) {
         for (const Command& c : commands(target)) {
@@ -102,7 +101,8 @@ TEST_F(OutputSafety, EveryCommandRefusesFifoDirectoryAndOutsideSymlink) {
             }
             test::CliRun r = test::run_cli(args);
             EXPECT_EQ(r.code, c.refused_code) << args << "\n" << r.out;
-            EXPECT_NE(r.out.find("cannot write " + target.string() + ": " + why), std::string::npos) << args << "\n" << r.out;
+            EXPECT_NE(r.out.find("cannot write " + target.string() + ": " + why), std::string::npos) << args << "\n"
+                                                                                                     << r.out;
             EXPECT_FALSE(has_temporary(dir)) << args;
         }
     }
@@ -257,8 +257,9 @@ TEST(OutputFile, CheckNamesWhatTheTargetIs) {
     auto dev = check_output_target("/dev/null");
     ASSERT_FALSE(dev.ok());
     EXPECT_EQ(dev.error().kind, ErrorKind::input);
-    EXPECT_EQ(dev.error().message,
-              "cannot write /dev/null: it is a character device; glint replaces only regular files and creates new ones");
+    EXPECT_EQ(
+        dev.error().message,
+        "cannot write /dev/null: it is a character device; glint replaces only regular files and creates new ones");
     auto fresh = check_output_target("/tmp/glint-no-such-file-here.png");
     ASSERT_TRUE(fresh.ok());
     EXPECT_EQ(*fresh, fs::path("/tmp/glint-no-such-file-here.png"));

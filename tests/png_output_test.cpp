@@ -107,7 +107,8 @@ TEST_F(PngOutput, SixteenBitIsDeterministic) {
 
 TEST_F(PngOutput, TextChunksAreWrittenAndReadBack) {
     ImageWriteOptions o;
-    o.text = {{"Software", "glint 1.2.3"}, {"glint.options", "render 'a b.json' --size 8x8"},
+    o.text = {{"Software", "glint 1.2.3"},
+              {"glint.options", "render 'a b.json' --size 8x8"},
               {"glint.device", "Caf\xc3\xa9 GPU"}}; // UTF-8: an iTXt chunk
     ASSERT_TRUE(write_image(dir_ / "t.png", ImageF(4, 4), o).ok());
     const auto by_libpng = libpng_text(dir_ / "t.png");

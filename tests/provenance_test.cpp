@@ -46,7 +46,8 @@ TEST(Sha256, MatchesThePublishedExamples) {
 
 TEST(Sha256, AgreesWithSha256sumOnEveryLengthAroundABlock) {
     const fs::path dir = test::fresh_test_dir("provenance.");
-    for (size_t n : {size_t(54), size_t(55), size_t(56), size_t(63), size_t(64), size_t(65), size_t(119), size_t(128)}) {
+    for (size_t n :
+         {size_t(54), size_t(55), size_t(56), size_t(63), size_t(64), size_t(65), size_t(119), size_t(128)}) {
         std::string s;
         for (size_t i = 0; i < n; ++i) s += char('a' + i % 26);
         const fs::path f = dir / ("m" + std::to_string(n));
@@ -87,10 +88,11 @@ TEST_F(ProvenanceCli, RenderRecordsWhatMadeItAndStaysByteIdentical) {
 
 TEST_F(ProvenanceCli, ExrCarriesTheSameRecord) {
     const fs::path png = dir_ / "a.png", exr = dir_ / "a.exr";
-    ASSERT_EQ(run_cli("render " + scene_ + " -o " + png.string() + " --float " + exr.string() + " --size 32x32").code, 0);
+    ASSERT_EQ(run_cli("render " + scene_ + " -o " + png.string() + " --float " + exr.string() + " --size 32x32").code,
+              0);
     auto p = text_of(png), e = text_of(exr);
-    for (const char* key : {"Software", "glint.commit", "glint.device", "glint.driver", "glint.options",
-                            "glint.scene", "glint.scene-sha256"})
+    for (const char* key : {"Software", "glint.commit", "glint.device", "glint.driver", "glint.options", "glint.scene",
+                            "glint.scene-sha256"})
         EXPECT_EQ(p[key], e[key]) << key;
 }
 
@@ -101,9 +103,10 @@ TEST_F(ProvenanceCli, DiffPrintsBothRecordsOnAMismatch) {
     CliRun r = run_cli("diff " + a.string() + " " + b.string());
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find("expected glint.options: render " + scene_ + " --size 40x40 --shading flat"),
-              std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("actual glint.options: render " + scene_ + " --size 40x40 --shading phong"),
-              std::string::npos) << r.out;
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("actual glint.options: render " + scene_ + " --size 40x40 --shading phong"), std::string::npos)
+        << r.out;
     EXPECT_NE(r.out.find("expected glint.commit: "), std::string::npos) << r.out;
     // A pass prints no record.
     CliRun same = run_cli("diff " + a.string() + " " + a.string());

@@ -51,7 +51,8 @@ TEST(PublicApi, EverySceneTheLoadersAcceptPassesValidation) {
     EXPECT_GT(checked, 30u);
     size_t hostile_loaded = 0;
     for (const auto& e : fs::recursive_directory_iterator(test::source_path("tests/data/hostile"))) {
-        if (!e.is_regular_file() || !is_scene_file(e.path()) || e.path().parent_path().filename() == "gallery") continue;
+        if (!e.is_regular_file() || !is_scene_file(e.path()) || e.path().parent_path().filename() == "gallery")
+            continue;
         auto scene = load_scene_file(e.path());
         if (!scene.ok()) continue;
         ++hostile_loaded;

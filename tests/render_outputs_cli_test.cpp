@@ -63,8 +63,8 @@ TEST_F(RenderOutputs, HalfExrIsTheDefaultAndWithinHalfPrecision) {
             worst = std::max(worst, std::abs(double(a->rgba[i]) - b->rgba[i]));
             differs = differs || a->rgba[i] != b->rgba[i];
         }
-    EXPECT_TRUE(differs); // it is half, not float
-    EXPECT_LE(worst, 1.0 / 2048);  // half's spacing below 1 is at most 2^-11
+    EXPECT_TRUE(differs);         // it is half, not float
+    EXPECT_LE(worst, 1.0 / 2048); // half's spacing below 1 is at most 2^-11
 }
 
 TEST_F(RenderOutputs, SixteenBitPngMatchesTheFloatRender) {
@@ -90,10 +90,10 @@ TEST_F(RenderOutputs, TransparentBackgroundHasAlphaZeroWhereNothingWasDrawn) {
         ASSERT_EQ(r.code, 0) << r.out;
         auto p = read_image(png), e = read_image(exr);
         ASSERT_TRUE(p.ok() && e.ok());
-        EXPECT_EQ(p->at(0, 0)[3], 0.0f);    // corner: background
-        EXPECT_EQ(p->at(32, 24)[3], 1.0f);  // centre: the sphere
+        EXPECT_EQ(p->at(0, 0)[3], 0.0f);   // corner: background
+        EXPECT_EQ(p->at(32, 24)[3], 1.0f); // centre: the sphere
         EXPECT_EQ(e->at(0, 0)[3], 0.0f);
-        EXPECT_EQ(e->at(0, 0)[0], 0.0f);    // the scene's background colour is not used
+        EXPECT_EQ(e->at(0, 0)[0], 0.0f); // the scene's background colour is not used
         EXPECT_EQ(e->at(32, 24)[3], 1.0f);
         size_t partial = 0;
         for (size_t i = 3; i < e->rgba.size(); i += 4) partial += e->rgba[i] > 0.0f && e->rgba[i] < 1.0f;
@@ -128,8 +128,8 @@ TEST_F(RenderOutputs, TransparentPngIsTheOpaqueRenderWhereTheSphereIs) {
 TEST_F(RenderOutputs, StdoutGetsThePngBytesAndMessagesGoToStderr) {
     const fs::path file = dir_ / "f.png", piped = dir_ / "p.png";
     ASSERT_EQ(run_cli(render("-o " + file.string())).code, 0);
-    CliRun r = test::run_command(std::string(GLINT_CLI_PATH) + " " + render("-o -") + " > " + piped.string() +
-                                 " 2> " + (dir_ / "err.txt").string());
+    CliRun r = test::run_command(std::string(GLINT_CLI_PATH) + " " + render("-o -") + " > " + piped.string() + " 2> " +
+                                 (dir_ / "err.txt").string());
     ASSERT_EQ(r.code, 0);
     EXPECT_EQ(file_bytes(piped), file_bytes(file));
     std::ifstream err(dir_ / "err.txt");
@@ -200,9 +200,9 @@ TEST_F(RenderOutputs, UnknownSceneFileTypeIsNamed) {
 }
 
 TEST_F(RenderOutputs, BadOutputOptionsAreUsageErrors) {
-    for (const std::string& args : {std::string("-o a.tif"), std::string("-o a.png --png-depth 12"),
-                                    std::string("-o a.exr --exr-type double"), std::string("-o a.png --background blue"),
-                                    std::string("--float a.png"), std::string("-o - --json")}) {
+    for (const std::string& args :
+         {std::string("-o a.tif"), std::string("-o a.png --png-depth 12"), std::string("-o a.exr --exr-type double"),
+          std::string("-o a.png --background blue"), std::string("--float a.png"), std::string("-o - --json")}) {
         CliRun r = run_cli(render(args));
         EXPECT_EQ(r.code, 2) << args << ": " << r.out;
     }

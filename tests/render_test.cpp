@@ -155,7 +155,8 @@ TEST(Render, FlatGivesEachFaceExactlyItsCentroidEvaluation) {
             std::array<float, 3> px{gpu->at(x, y)[0], gpu->at(x, y)[1], gpu->at(x, y)[2]};
             auto [it, inserted] = colour_of_face.emplace(f, px);
             if (inserted && w.face_offsets[f + 1] - w.face_offsets[f] == 4) ++quads_seen;
-            ASSERT_EQ(std::memcmp(it->second.data(), px.data(), sizeof px), 0) << "face " << f << " at " << x << "," << y;
+            ASSERT_EQ(std::memcmp(it->second.data(), px.data(), sizeof px), 0)
+                << "face " << f << " at " << x << "," << y;
         }
     EXPECT_GT(quads_seen, 10u);
 }
@@ -271,7 +272,6 @@ TEST(Render, Msaa4ResolvesOnlyEdges) {
     EXPECT_EQ(interior_diff, 0u); // flat faces: every sample of an interior pixel has the face's colour
     EXPECT_GT(edge_diff, 100u);   // and edges are antialiased
 }
-
 
 TEST(Render, CompatGlClampsGouraudVertexColoursBeforeInterpolation) {
     // A light bright enough to push vertex colours past 1: GL clamps each vertex, then

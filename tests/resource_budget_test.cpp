@@ -71,7 +71,8 @@ TEST(ResourceBudget, TooLargeFrameIsAnInputErrorThatSaysWhat) {
     ASSERT_FALSE(s.ok());
     EXPECT_EQ(s.error().kind, ErrorKind::input);
     const std::string& m = s.error().message;
-    EXPECT_EQ(m.rfind("big.json: the frame is too large: rendering 16384x16384 with msaa 4 needs 10.0 GiB", 0), 0u) << m;
+    EXPECT_EQ(m.rfind("big.json: the frame is too large: rendering 16384x16384 with msaa 4 needs 10.0 GiB", 0), 0u)
+        << m;
     EXPECT_NE(m.find("multisampled colour 4.0 GiB"), std::string::npos) << m;
     EXPECT_NE(m.find("at most 6.0 GiB"), std::string::npos) << m;
 }
@@ -88,9 +89,10 @@ TEST(ResourceBudget, TargetLargerThanOneAllocationIsRefused) {
     EXPECT_TRUE(check_frame_budget(frame(16384, 1), estimate_frame(frame(16384, 1), data, false), lavapipe).ok());
     Status msaa = check_frame_budget(frame(16384, 4), estimate_frame(frame(16384, 4), data, false), lavapipe);
     ASSERT_FALSE(msaa.ok());
-    EXPECT_EQ(msaa.error().message,
-              "big.json: the frame is too large: rendering 16384x16384 with msaa 4 needs a 4.0 GiB multisampled colour "
-              "target, more than the 2.0 GiB the device can allocate at once; reduce the image size, msaa or tessellation");
+    EXPECT_EQ(
+        msaa.error().message,
+        "big.json: the frame is too large: rendering 16384x16384 with msaa 4 needs a 4.0 GiB multisampled colour "
+        "target, more than the 2.0 GiB the device can allocate at once; reduce the image size, msaa or tessellation");
     Status fl = check_frame_budget(frame(16384, 1), estimate_frame(frame(16384, 1), data, true), lavapipe);
     ASSERT_FALSE(fl.ok());
     EXPECT_NE(fl.error().message.find("needs a 4.0 GiB colour target"), std::string::npos) << fl.error().message;
@@ -138,12 +140,14 @@ TEST(ResourceBudget, RendererRefusesTheHugeFloatImageUpFront) {
 // (max_allocation_size_mb, with allocator_may_return_null so the driver sees NULL).
 TEST(ResourceBudget, VulkanOutOfMemoryIsExitOneWithAMessage) {
     const std::filesystem::path dir = test::fresh_test_dir("budget-");
-    std::ofstream(dir / "big.json") << R"({"image": {"width": 16384, "height": 16384}, "objects": [{"shape": {"type": "sphere"}}],
+    std::ofstream(dir / "big.json")
+        << R"({"image": {"width": 16384, "height": 16384}, "objects": [{"shape": {"type": "sphere"}}],
                                           "lights": [{"type": "point", "position": [2, 2, 2]}]})";
-    const std::string render = std::string(GLINT_CLI_PATH) + " render " + (dir / "big.json").string() + " -o " +
-                               (dir / "out.png").string();
+    const std::string render =
+        std::string(GLINT_CLI_PATH) + " render " + (dir / "big.json").string() + " -o " + (dir / "out.png").string();
 #if GLINT_TEST_ASAN
-    const std::string command = "env ASAN_OPTIONS=detect_leaks=0:max_allocation_size_mb=512:allocator_may_return_null=1 " + render;
+    const std::string command =
+        "env ASAN_OPTIONS=detect_leaks=0:max_allocation_size_mb=512:allocator_may_return_null=1 " + render;
 #else
     const std::string command = "bash -c 'ulimit -v 2000000; exec " + render + "'";
 #endif

@@ -23,8 +23,9 @@ const double pi = glm::pi<double>();
 
 ::testing::AssertionResult vec_near(const dvec3& actual, const dvec3& expected, double tol) {
     if (glm::all(glm::lessThanEqual(glm::abs(actual - expected), dvec3(tol)))) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "(" << actual.x << ", " << actual.y << ", " << actual.z << ") is not within "
-                                         << tol << " of (" << expected.x << ", " << expected.y << ", " << expected.z << ")";
+    return ::testing::AssertionFailure() << "(" << actual.x << ", " << actual.y << ", " << actual.z
+                                         << ") is not within " << tol << " of (" << expected.x << ", " << expected.y
+                                         << ", " << expected.z << ")";
 }
 #define EXPECT_VEC_NEAR(actual, expected, tol) EXPECT_TRUE(vec_near((actual), (expected), (tol)))
 
@@ -436,7 +437,8 @@ struct EdgeCounts {
 EdgeCounts count_edges(const Mesh& m) {
     std::map<Key, uint32_t> ids;
     std::vector<uint32_t> id(m.positions.size());
-    for (size_t v = 0; v < m.positions.size(); ++v) id[v] = ids.try_emplace(key(m.positions[v]), uint32_t(ids.size())).first->second;
+    for (size_t v = 0; v < m.positions.size(); ++v)
+        id[v] = ids.try_emplace(key(m.positions[v]), uint32_t(ids.size())).first->second;
     std::map<std::pair<uint32_t, uint32_t>, int> uses;
     for (size_t f = 0; f < m.face_count(); ++f) {
         const std::vector<uint32_t> fv = face(m, f);
@@ -494,7 +496,7 @@ TEST(Teapot, IsYUpWithHeightSizeAndSpoutTowardPlusX) {
     EXPECT_VEC_NEAR(m.normals[bottom], dvec3(0, -1, 0), eps);
     EXPECT_NEAR(lo.x, -3 * scale, eps);
     EXPECT_VEC_NEAR(m.positions[left], dvec3(-3, 1.8, 0) * scale - dvec3(0, size / 2, 0), eps);
-    EXPECT_GT(hi.x, 3 * scale); // the spout reaches further than the handle
+    EXPECT_GT(hi.x, 3 * scale);         // the spout reaches further than the handle
     EXPECT_GT(m.positions[right].y, 0); // its tip is at z = 2.4 > 3.15/2
     // The teapot is symmetric in the data's y, which becomes our z.
     EXPECT_NEAR(lo.z, -hi.z, eps);
@@ -776,7 +778,7 @@ TEST(World, ConcatenatesObjectsWithTheirMaterialsAndTints) {
     EXPECT_EQ(w.materials[6], 3u);
     EXPECT_VEC_NEAR(w.positions[6], dvec3(1, 0, 5), eps);
     EXPECT_VEC_NEAR(w.normals[6], dvec3(0, 0, 1), eps); // no normals in the mesh: averaged
-    EXPECT_EQ(w.face_indices[w.face_offsets[4]], 5u); // indices offset by the disk's 5 vertices
+    EXPECT_EQ(w.face_indices[w.face_offsets[4]], 5u);   // indices offset by the disk's 5 vertices
     EXPECT_EQ(w.face_objects[4], 1u);
     EXPECT_EQ(w.face_materials[4], 3u);
     EXPECT_EQ(w.face_objects[0], 0u);

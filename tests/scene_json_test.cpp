@@ -322,9 +322,7 @@ TEST(SceneJson, ReportsSyntaxErrorWithLineAndColumn) {
     EXPECT_FALSE(Contains(m, "json.exception"));
 }
 
-TEST(SceneJson, ReportsEmptyTextAsSyntaxError) {
-    EXPECT_TRUE(Contains(error_of(""), "t.json:1:1: invalid JSON"));
-}
+TEST(SceneJson, ReportsEmptyTextAsSyntaxError) { EXPECT_TRUE(Contains(error_of(""), "t.json:1:1: invalid JSON")); }
 
 TEST(SceneJson, ReportsTrailingCommaAtItsColumn) {
     EXPECT_TRUE(Contains(error_of(R"({"objects": [],})"), "t.json:1:16: invalid JSON"));
@@ -437,8 +435,8 @@ TEST(SceneJson, RejectsImageSizeOutOfRange) {
 }
 
 TEST(SceneJson, RejectsFractionalImageSize) {
-    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "image": {"width": 10.5})")),
-                         "image.width: expected an integer, got 10.5"));
+    EXPECT_TRUE(
+        Contains(error_of(scene_with(R"(, "image": {"width": 10.5})")), "image.width: expected an integer, got 10.5"));
 }
 
 TEST(SceneJson, RejectsNegativeBackground) {
@@ -448,7 +446,8 @@ TEST(SceneJson, RejectsNegativeBackground) {
 
 TEST(SceneJson, RejectsMsaaOtherThanOneOrFour) {
     EXPECT_TRUE(Contains(error_of(scene_with(R"(, "render": {"msaa": 2})")), "render.msaa: must be 1 or 4, got 2"));
-    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "render": {"msaa": 8})")), "render.msaa: must be an integer in [1, 4]"));
+    EXPECT_TRUE(
+        Contains(error_of(scene_with(R"(, "render": {"msaa": 8})")), "render.msaa: must be an integer in [1, 4]"));
 }
 
 TEST(SceneJson, RejectsUnknownShadingListingAllowedValues) {
@@ -514,7 +513,8 @@ TEST(SceneJson, RejectsMaterialFieldsOutOfRange) {
 // shapes
 
 TEST(SceneJson, RejectsMissingShapeType) {
-    EXPECT_TRUE(Contains(error_of(with_shape(R"({"radius": 1})")), "objects[0].shape.type: missing; a shape needs a type"));
+    EXPECT_TRUE(
+        Contains(error_of(with_shape(R"({"radius": 1})")), "objects[0].shape.type: missing; a shape needs a type"));
 }
 
 TEST(SceneJson, RejectsUnknownShapeTypeListingAllowed) {
@@ -524,8 +524,8 @@ TEST(SceneJson, RejectsUnknownShapeTypeListingAllowed) {
 }
 
 TEST(SceneJson, RejectsParameterOfAnotherShape) {
-    EXPECT_TRUE(Contains(error_of(with_shape(R"({"type": "sphere", "size": 2})")),
-                         "objects[0].shape.size: unknown field"));
+    EXPECT_TRUE(
+        Contains(error_of(with_shape(R"({"type": "sphere", "size": 2})")), "objects[0].shape.size: unknown field"));
 }
 
 TEST(SceneJson, RejectsNonPositiveRadius) {
@@ -659,7 +659,8 @@ TEST(SceneJson, RejectsUnknownLightTypeListingAllowed) {
 }
 
 TEST(SceneJson, RejectsMissingLightType) {
-    EXPECT_TRUE(Contains(error_of(with_light(R"({"position": [0,1,0]})")), "lights[0].type: missing; a light needs a type"));
+    EXPECT_TRUE(
+        Contains(error_of(with_light(R"({"position": [0,1,0]})")), "lights[0].type: missing; a light needs a type"));
 }
 
 TEST(SceneJson, RejectsMissingRequiredLightFields) {
@@ -686,8 +687,9 @@ TEST(SceneJson, RejectsUnknownOptionalLightFieldWithSuggestion) {
 TEST(SceneJson, RejectsFieldOfAnotherLightType) {
     EXPECT_TRUE(Contains(error_of(with_light(R"({"type": "point", "position": [0,1,0], "cutoff_deg": 20})")),
                          "lights[0].cutoff_deg: not a field of a point light (only spot lights have it)"));
-    EXPECT_TRUE(Contains(error_of(with_light(R"({"type": "directional", "direction": [0,-1,0], "attenuation": [1,0,0]})")),
-                         "lights[0].attenuation: not a field of a directional light (only point and spot and area lights have it)"));
+    EXPECT_TRUE(Contains(
+        error_of(with_light(R"({"type": "directional", "direction": [0,-1,0], "attenuation": [1,0,0]})")),
+        "lights[0].attenuation: not a field of a directional light (only point and spot and area lights have it)"));
     EXPECT_TRUE(Contains(error_of(with_light(R"({"type": "point", "position": [0,1,0], "direction": [0,-1,0]})")),
                          "lights[0].direction: not a field of a point light"));
 }
@@ -698,7 +700,8 @@ TEST(SceneJson, RejectsZeroDirection) {
 }
 
 TEST(SceneJson, ColorAndIntensitySetDiffuseAndSpecular) {
-    Scene s = scene_of(with_light(R"({"type": "point", "position": [0,1,0], "color": [1, 0.5, 0.25], "intensity": 2})"));
+    Scene s =
+        scene_of(with_light(R"({"type": "point", "position": [0,1,0], "color": [1, 0.5, 0.25], "intensity": 2})"));
     expect_vec3(s.lights[0].diffuse, {2, 1, 0.5});
     expect_vec3(s.lights[0].specular, {2, 1, 0.5});
     expect_vec3(s.lights[0].ambient, dvec3(0));
@@ -760,10 +763,11 @@ TEST(SceneJson, SmoothConeSetsSpotForm) {
 }
 
 TEST(SceneJson, RejectsSmoothConeOutOfOrderOrRange) {
-    EXPECT_TRUE(Contains(error_of(spot(R"("inner_cone_deg": 30, "outer_cone_deg": 30)")),
-                         "lights[0].inner_cone_deg: inner_cone_deg must be < outer_cone_deg, got inner 30 and outer 30"));
-    EXPECT_TRUE(Contains(error_of(spot(R"("outer_cone_deg": 91)")),
-                         "lights[0].outer_cone_deg: must be in (0, 90], got 91"));
+    EXPECT_TRUE(
+        Contains(error_of(spot(R"("inner_cone_deg": 30, "outer_cone_deg": 30)")),
+                 "lights[0].inner_cone_deg: inner_cone_deg must be < outer_cone_deg, got inner 30 and outer 30"));
+    EXPECT_TRUE(
+        Contains(error_of(spot(R"("outer_cone_deg": 91)")), "lights[0].outer_cone_deg: must be in (0, 90], got 91"));
     EXPECT_TRUE(Contains(error_of(spot(R"("inner_cone_deg": -1, "outer_cone_deg": 40)")),
                          "lights[0].inner_cone_deg: must be in [0, 90), got -1"));
 }
@@ -778,8 +782,9 @@ std::string area(const std::string& fields) {
 }
 
 TEST(SceneJson, ParsesAreaLightShapesAndPatterns) {
-    Light disk = scene_of(area(R"("shape": "disk", "u": [1,0,0], "v": [0,0,1], "samples": 9, "pattern": "low-discrepancy")"))
-                     .lights[0];
+    Light disk =
+        scene_of(area(R"("shape": "disk", "u": [1,0,0], "v": [0,0,1], "samples": 9, "pattern": "low-discrepancy")"))
+            .lights[0];
     EXPECT_EQ(disk.area_shape, AreaShape::disk);
     EXPECT_EQ(disk.pattern, SamplePattern::low_discrepancy);
     EXPECT_EQ(disk.samples_u * disk.samples_v, 9);
@@ -856,7 +861,8 @@ std::string mesh_object(const std::string& path) {
 }
 
 TEST(SceneJson, RejectsMeshWithoutLoader) {
-    EXPECT_EQ(error_of(mesh_object("models/x.gltf")), "t.json: objects[0].mesh: cannot load model files here: this reader was given no model loader "
+    EXPECT_EQ(error_of(mesh_object("models/x.gltf")),
+              "t.json: objects[0].mesh: cannot load model files here: this reader was given no model loader "
               "(LoadOptions::model_loader)");
 }
 
@@ -933,14 +939,15 @@ TEST(SceneJson, ObjectMaterialOverridesTheModelsAndFileCameraWins) {
         return triangle_model();
     };
     Scene s = scene_of(R"({"camera": {"eye": [0, 0, 9]}, "materials": {"jade": {"kd": 0.5}},
-                          "objects": [{"mesh": "m.gltf", "material": "jade"}]})", options);
+                          "objects": [{"mesh": "m.gltf", "material": "jade"}]})",
+                       options);
     ASSERT_EQ(s.objects.size(), 1u);
     EXPECT_EQ(s.materials.size(), 1u);
     EXPECT_EQ(s.objects[0].material, 0u);
     expect_vec3(s.camera.eye, dvec3(0, 0, 9));
-    EXPECT_TRUE(Contains(error_of(R"({"camera": {"eye": [0, 0, 9]}, "objects": [{"mesh": "m.gltf", "camera": 0}]})",
-                                  options),
-                         "objects[0].camera: the scene file has its own \"camera\""));
+    EXPECT_TRUE(
+        Contains(error_of(R"({"camera": {"eye": [0, 0, 9]}, "objects": [{"mesh": "m.gltf", "camera": 0}]})", options),
+                 "objects[0].camera: the scene file has its own \"camera\""));
 }
 
 TEST(SceneJson, PassesTheModelLoadersErrorOn) {
@@ -949,7 +956,8 @@ TEST(SceneJson, PassesTheModelLoadersErrorOn) {
         return input_error(p.generic_string() + ": accessor 3 reads past its buffer");
     };
     // The model's message, behind the scene file and the field that named the model.
-    EXPECT_EQ(error_of(mesh_object("m.gltf"), options), "t.json: objects[0].mesh: scenes/m.gltf: accessor 3 reads past its buffer");
+    EXPECT_EQ(error_of(mesh_object("m.gltf"), options),
+              "t.json: objects[0].mesh: scenes/m.gltf: accessor 3 reads past its buffer");
 }
 
 TEST(SceneJson, RejectsAbsoluteMeshPath) {
@@ -968,7 +976,8 @@ TEST(SceneJson, RejectsMeshPathEscapingTheSceneFolder) {
 }
 
 TEST(SceneJson, RejectsMeshUriWithScheme) {
-    for (const char* uri : {"http://example.com/x.gltf", "file:///etc/passwd", "data:application/gltf,abc", "C:x.gltf"}) {
+    for (const char* uri :
+         {"http://example.com/x.gltf", "file:///etc/passwd", "data:application/gltf,abc", "C:x.gltf"}) {
         EXPECT_TRUE(Contains(error_of(mesh_object(uri)), "objects[0].mesh: must be a file path relative to the "
                                                          "scene's folder; URIs such as http: or file: are not allowed"))
             << uri;
@@ -992,7 +1001,8 @@ TEST(SceneJson, RejectsMeshPathLeavingThroughASymbolicLink) {
     ASSERT_FALSE(ec) << "cannot create a symbolic link: " << ec.message();
     Result<Scene> s = parse_scene(mesh_object("link/x.gltf"), "t.json", root / "scene");
     ASSERT_FALSE(s.ok());
-    EXPECT_TRUE(Contains(s.error().message, "objects[0].mesh: resolves outside the scene's folder through a symbolic link"));
+    EXPECT_TRUE(
+        Contains(s.error().message, "objects[0].mesh: resolves outside the scene's folder through a symbolic link"));
     fs::remove_all(root);
 }
 
@@ -1003,7 +1013,8 @@ TEST(SceneJson, LoadSceneReadsTheFileAndSetsSource) {
     fs::path dir = fs::temp_directory_path() / ("glint_scene_load_test_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     fs::path file = dir / "a.json";
-    std::ofstream(file) << scene_with(R"(, "lights": [{"type": "spot", "position": [0,1,0], "direction": [0,-1,0], "cutoff_deg": 95}])");
+    std::ofstream(file) << scene_with(
+        R"(, "lights": [{"type": "spot", "position": [0,1,0], "direction": [0,-1,0], "cutoff_deg": 95}])");
     Result<Scene> bad = load_scene(file);
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error().message, file.string() + ": lights[0].cutoff_deg: must be in [0, 90] or 180, got 95");
@@ -1036,14 +1047,14 @@ TEST(SceneJson, OrthographicCameraTakesHeightOrHalfExtents) {
 
     EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "fov_y_deg": 30})")),
                          "camera.fov_y_deg: belongs to a perspective camera"));
-    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"xmag": 1})")),
-                         "camera.xmag: belongs to an orthographic camera"));
+    EXPECT_TRUE(
+        Contains(error_of(scene_with(R"(, "camera": {"xmag": 1})")), "camera.xmag: belongs to an orthographic camera"));
     EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "height": 2, "ymag": 1})")),
                          "camera.ymag: cannot be combined with height"));
-    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "height": -2})")),
-                         "camera.height"));
-    EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "near": -1})")),
-                         "camera.near"));
+    EXPECT_TRUE(
+        Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "height": -2})")), "camera.height"));
+    EXPECT_TRUE(
+        Contains(error_of(scene_with(R"(, "camera": {"projection": "orthographic", "near": -1})")), "camera.near"));
     EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": {"projection": "oblique"})")), "camera.projection"));
     EXPECT_TRUE(Contains(error_of(scene_with(R"(, "camera": "front")")),
                          "camera: expected a camera object or \"auto\", got \"front\""));

@@ -65,7 +65,8 @@ std::string difference_summary(const Image8& a, const Image8& b) {
             ++n;
             worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
         }
-    return std::to_string(n) + " of " + std::to_string(a.rgba.size()) + " values differ, by at most " + std::to_string(worst);
+    return std::to_string(n) + " of " + std::to_string(a.rgba.size()) + " values differ, by at most " +
+           std::to_string(worst);
 }
 
 struct Case {
@@ -120,9 +121,12 @@ TEST_P(TiledRender, MatchesOnePassToOneStepInAFewValues) {
 }
 
 const Case kCases[] = {
-    {"scenes/showcase.json", Shading::phong, 1},       {"scenes/showcase.json", Shading::gouraud, 1},
-    {"scenes/showcase.json", Shading::flat, 1},        {"scenes/showcase.json", Shading::phong, 4},
-    {"scenes/lecture/spotlight_stage.json", Shading::phong, 1}, {"scenes/many_lights.json", Shading::phong, 1},
+    {"scenes/showcase.json", Shading::phong, 1},
+    {"scenes/showcase.json", Shading::gouraud, 1},
+    {"scenes/showcase.json", Shading::flat, 1},
+    {"scenes/showcase.json", Shading::phong, 4},
+    {"scenes/lecture/spotlight_stage.json", Shading::phong, 1},
+    {"scenes/many_lights.json", Shading::phong, 1},
     {"scenes/lecture/mach_bands.json", Shading::gouraud, 4},
 };
 

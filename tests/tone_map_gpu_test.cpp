@@ -23,16 +23,21 @@ double f(double v) { return double(float(v)); }
 // above it, far above 1, greys, single saturated channels, and exact zeros.
 std::vector<dvec3> seeded_colors(int n) {
     Rng rng(12);
-    std::vector<dvec3> out = {dvec3(0), dvec3(0.08), dvec3(0.76 + 0.04), dvec3(1), dvec3(1e4), dvec3(5, 0, 0),
-                              dvec3(0, 0.8, 0), dvec3(0.2, 0.5, 90)};
+    std::vector<dvec3> out = {dvec3(0),   dvec3(0.08),    dvec3(0.76 + 0.04), dvec3(1),
+                              dvec3(1e4), dvec3(5, 0, 0), dvec3(0, 0.8, 0),   dvec3(0.2, 0.5, 90)};
     for (int i = 0; i < n; ++i) {
         const double scale[] = {0.1, 1.0, 4.0, 100.0};
         double s = scale[rng.next() % 4];
         dvec3 c(rng.uniform(0, s), rng.uniform(0, s), rng.uniform(0, s));
         switch (rng.next() % 4) {
-        case 0: c = dvec3(c.x); break;            // grey
-        case 1: c.y = c.z = 0; break;             // one channel
-        default: break;
+        case 0:
+            c = dvec3(c.x);
+            break; // grey
+        case 1:
+            c.y = c.z = 0;
+            break; // one channel
+        default:
+            break;
         }
         out.push_back(dvec3(f(c.x), f(c.y), f(c.z)));
     }
@@ -59,7 +64,8 @@ TEST(ToneMapGpu, GlslMatchesCppTwinForEveryOperator) {
                 if (!std::isfinite(double(got[k][ch]))) e = INFINITY;
                 worst = std::max(worst, e);
                 ASSERT_LE(e, 1e-5) << tone_map_name(ops[o]) << " of (" << colors[i].x << ", " << colors[i].y << ", "
-                                   << colors[i].z << ") channel " << ch << ": gpu " << got[k][ch] << ", c++ " << ref[ch];
+                                   << colors[i].z << ") channel " << ch << ": gpu " << got[k][ch] << ", c++ "
+                                   << ref[ch];
             }
         }
         std::printf("  %s: %zu colours, worst %.2e\n", tone_map_name(ops[o]), colors.size(), worst);

@@ -44,9 +44,12 @@ double lights_of(const ErrorModel& m, const Plan& p) {
 // Cost of one light at the option's evaluation points.
 double per_light(const ObjectOption& c, int msaa) {
     switch (c.shading) {
-    case Shading::flat: return kFlatPolygonLight * c.points;
-    case Shading::gouraud: return kGouraudVertexLight * c.points;
-    case Shading::phong: return kPhongPixelLight * c.points * (msaa == 4 ? kMsaaPhong : 1.0);
+    case Shading::flat:
+        return kFlatPolygonLight * c.points;
+    case Shading::gouraud:
+        return kGouraudVertexLight * c.points;
+    case Shading::phong:
+        return kPhongPixelLight * c.points * (msaa == 4 ? kMsaaPhong : 1.0);
     }
     return c.points;
 }
@@ -278,7 +281,9 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
                     for (const ObjectErrors& oe : m.objects) {
                         size_t k = oe.options.size();
                         for (size_t j = 0; j < oe.options.size(); ++j)
-                            if (oe.options[j].shading == sh && (oe.options[j].level == level || oe.options[j].level == 0)) k = j;
+                            if (oe.options[j].shading == sh &&
+                                (oe.options[j].level == level || oe.options[j].level == 0))
+                                k = j;
                         ok = ok && k < oe.options.size();
                         p.object_option.push_back(k);
                     }
@@ -287,7 +292,8 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
                     evaluate(m, p, image_pixels);
                     if (p.error <= target && (out.uniform_work == 0 || p.work < out.uniform_work)) {
                         out.uniform_work = p.work;
-                        out.uniform_label = configuration_label({sh, level, m.lights.empty() ? 0 : m.lights[0].options[ls].samples});
+                        out.uniform_label =
+                            configuration_label({sh, level, m.lights.empty() ? 0 : m.lights[0].options[ls].samples});
                     }
                 }
     }
@@ -355,28 +361,30 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
     out.choose_ms = ms_since(t0);
 
     char line[512];
-    std::snprintf(line, sizeof line,
-                  "%s %.3f/255 at %zu sampled pixels (predicted %.3f, tolerance %.3f, %s scope), msaa %d; work ~%.1f ms, %.0f%% "
-                  "of the most accurate%s; %zu repair(s); predicting %.0f ms, verifying %.0f ms",
-                  out.met ? "met:" : "NOT met:", out.measured, m.samples.size(), out.predicted, opt.tolerance,
-                  opt.image_scope ? "image" : "interior", out.msaa, out.work * kUnitMs, 100.0 * out.work / std::max(out.most_accurate_work, 1e-9),
-                  out.uniform_work > 0
-                      ? (", " + std::to_string(int(std::lround(100.0 * out.work / out.uniform_work))) +
-                         "% of the cheapest uniform choice (" + out.uniform_label + ")")
-                            .c_str()
-                      : "",
-                  out.repairs, out.predict_ms, out.verify_ms);
+    std::snprintf(
+        line, sizeof line,
+        "%s %.3f/255 at %zu sampled pixels (predicted %.3f, tolerance %.3f, %s scope), msaa %d; work ~%.1f ms, %.0f%% "
+        "of the most accurate%s; %zu repair(s); predicting %.0f ms, verifying %.0f ms",
+        out.met ? "met:" : "NOT met:", out.measured, m.samples.size(), out.predicted, opt.tolerance,
+        opt.image_scope ? "image" : "interior", out.msaa, out.work * kUnitMs,
+        100.0 * out.work / std::max(out.most_accurate_work, 1e-9),
+        out.uniform_work > 0 ? (", " + std::to_string(int(std::lround(100.0 * out.work / out.uniform_work))) +
+                                "% of the cheapest uniform choice (" + out.uniform_label + ")")
+                                   .c_str()
+                             : "",
+        out.repairs, out.predict_ms, out.verify_ms);
     out.reason = line;
     for (const ObjectChoice& c : out.objects) {
         char buf[512];
         std::snprintf(buf, sizeof buf, "\n  %s: %s%s, predicted %.3f/255, measured %.3f/255 (%s)", c.name.c_str(),
-                      shading_name(c.shading), c.level > 0 ? (" L" + std::to_string(c.level)).c_str() : "",
-                      c.predicted, c.measured, c.why.c_str());
+                      shading_name(c.shading), c.level > 0 ? (" L" + std::to_string(c.level)).c_str() : "", c.predicted,
+                      c.measured, c.why.c_str());
         out.reason += buf;
     }
     for (const LightChoice& l : out.lights) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "\n  lights[%zu]: %d samples, predicted %.3f/255", l.light, l.samples, l.predicted);
+        std::snprintf(buf, sizeof buf, "\n  lights[%zu]: %d samples, predicted %.3f/255", l.light, l.samples,
+                      l.predicted);
         out.reason += buf;
     }
     return out;

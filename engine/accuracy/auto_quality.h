@@ -28,16 +28,16 @@ struct AutoQualityOptions {
     bool image_scope = true; // false: silhouette pixels excluded ("interior", the old definition)
     double margin = 0.8;     // the prediction must reach tolerance * margin
     int max_repairs = 3;
-    bool try_msaa = true;    // image scope: consider 4x MSAA where it is the cheapest way to meet E
+    bool try_msaa = true; // image scope: consider 4x MSAA where it is the cheapest way to meet E
     ErrorModelOptions model;
 };
 
 struct ObjectChoice {
     std::string name;
     Shading shading = Shading::phong;
-    int level = 0;            // 0: the object's own tessellation
-    double predicted = 0;     // its contribution to the image error, 1/255
-    double measured = 0;      // at the sampled pixels of the verified render
+    int level = 0;        // 0: the object's own tessellation
+    double predicted = 0; // its contribution to the image error, 1/255
+    double measured = 0;  // at the sampled pixels of the verified render
     double work = 0;
     std::string why;
 };
@@ -52,18 +52,18 @@ struct AutoQualityChoice {
     std::vector<ObjectChoice> objects;
     std::vector<LightChoice> lights;
     int msaa = 1;
-    double predicted = 0;          // sum of the chosen options' predicted errors
-    double measured = 0;           // the verified render at the sampled pixels
+    double predicted = 0; // sum of the chosen options' predicted errors
+    double measured = 0;  // the verified render at the sampled pixels
     double work = 0;
-    double uniform_work = 0;       // cheapest uniform configuration predicted to meet E (0: none)
+    double uniform_work = 0; // cheapest uniform configuration predicted to meet E (0: none)
     std::string uniform_label;
     double most_accurate_work = 0; // phong, finest level, most samples
     size_t repairs = 0;
     double predict_ms = 0, verify_ms = 0, choose_ms = 0;
-    bool met = true;               // false: nothing met E; the most accurate choice is returned
-    ImageF image;                  // the verified render (float, full size)
-    ErrorModel model;              // every option's prediction (for --json and for tests)
-    std::string reason;            // lines for a person
+    bool met = true;    // false: nothing met E; the most accurate choice is returned
+    ImageF image;       // the verified render (float, full size)
+    ErrorModel model;   // every option's prediction (for --json and for tests)
+    std::string reason; // lines for a person
 };
 
 Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene, const AutoQualityOptions& options);

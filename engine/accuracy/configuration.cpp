@@ -29,7 +29,8 @@ std::string shading_summary(const Scene& scene) {
     }
     std::string out = "mixed (";
     for (Shading s : {Shading::flat, Shading::gouraud, Shading::phong})
-        if (count[int(s)] > 0) out += (out.size() > 7 ? ", " : "") + std::to_string(count[int(s)]) + " " + shading_name(s);
+        if (count[int(s)] > 0)
+            out += (out.size() > 7 ? ", " : "") + std::to_string(count[int(s)]) + " " + shading_name(s);
     return out + ")";
 }
 
@@ -45,9 +46,15 @@ double work_estimate(const Scene& s, double covered_pixels) {
     double lights = double(count_kinds(punctual_lights(s.lights, s.render.area_samples)).total());
     double evaluations = 0;
     switch (s.render.shading) {
-    case Shading::flat: evaluations = 3.0 * double(w.triangle_count()); break;
-    case Shading::gouraud: evaluations = double(w.positions.size()); break;
-    case Shading::phong: evaluations = covered_pixels; break;
+    case Shading::flat:
+        evaluations = 3.0 * double(w.triangle_count());
+        break;
+    case Shading::gouraud:
+        evaluations = double(w.positions.size());
+        break;
+    case Shading::phong:
+        evaluations = covered_pixels;
+        break;
     }
     return evaluations * std::max(lights, 1.0) + 0.1 * covered_pixels + double(w.triangle_count());
 }

@@ -14,10 +14,9 @@ namespace glint {
 
 struct Configuration {
     Shading shading = Shading::phong;
-    int tessellation = 0;  // level L (see retessellate); 0 keeps the scene's own tessellation
-    int area_samples = 0;  // per area light; 0 keeps the scene's own counts
+    int tessellation = 0; // level L (see retessellate); 0 keeps the scene's own tessellation
+    int area_samples = 0; // per area light; 0 keeps the scene's own counts
 };
-
 
 // The scene with the configuration applied.
 Scene apply_configuration(const Scene& scene, const Configuration& config);
@@ -30,10 +29,9 @@ std::string shading_summary(const Scene& scene);
 // Work model (deterministic, in units of one lighting evaluation of one light): the model
 // evaluations a variant pays for (flat: 3 per triangle: the model runs once, at the triangle's lit
 // corner, but llvmpipe shades vertices in SIMD lanes that all run the branch when one takes it;
-// Gouraud: once per vertex; Phong: once per covered pixel; each times the punctual light count) plus rasterisation (0.1 per
-// covered pixel, 1 per triangle). It ranks configurations by cost for --quality auto and for tests;
-// measured times are reported beside it. `covered_pixels` comes from a probe (the ground truth's
-// coverage).
+// Gouraud: once per vertex; Phong: once per covered pixel; each times the punctual light count) plus rasterisation (0.1
+// per covered pixel, 1 per triangle). It ranks configurations by cost for --quality auto and for tests; measured times
+// are reported beside it. `covered_pixels` comes from a probe (the ground truth's coverage).
 double work_estimate(const Scene& configured, double covered_pixels);
 
 } // namespace glint

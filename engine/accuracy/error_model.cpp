@@ -32,15 +32,15 @@ struct RaySample {
     Ray ray;
     uint32_t object = UINT32_MAX;
     double t = 0;
-    dvec3 colour{0};  // unclamped; background when nothing is hit
+    dvec3 colour{0}; // unclamped; background when nothing is hit
     bool behind_done = false;
-    dvec3 behind{0};  // what lies behind `object` (when its polygons miss the ray)
+    dvec3 behind{0}; // what lies behind `object` (when its polygons miss the ray)
 };
 
 struct PixelSamples {
-    std::vector<RaySample> render;   // at the render's sample positions
-    dvec3 reference{0};              // the pixel with exact geometry and the same point lights
-    std::vector<uint32_t> involved;  // objects seen by any of the pixel's rays
+    std::vector<RaySample> render;  // at the render's sample positions
+    dvec3 reference{0};             // the pixel with exact geometry and the same point lights
+    std::vector<uint32_t> involved; // objects seen by any of the pixel's rays
 };
 
 } // namespace
@@ -198,7 +198,8 @@ ErrorModel predict_errors(const Scene& scene, int msaa, const ErrorModelOptions&
             if (!oe.options.empty()) {
                 const ObjectOption* last = &oe.options.back();
                 bool exact = true;
-                for (size_t k = oe.options.size() - 3; k < oe.options.size(); ++k) exact = exact && oe.options[k].error < 0.01;
+                for (size_t k = oe.options.size() - 3; k < oe.options.size(); ++k)
+                    exact = exact && oe.options[k].error < 0.01;
                 if (exact || last[-1].points > std::max(oe.pixels, 64.0)) break;
             }
             one.objects = {object};
@@ -227,7 +228,8 @@ ErrorModel predict_errors(const Scene& scene, int msaa, const ErrorModelOptions&
                     uint32_t f = w.triangle_faces[t];
                     if (!face_done[f]) {
                         dvec3 tint(0.0);
-                        for (uint32_t k = w.face_offsets[f]; k < w.face_offsets[f + 1]; ++k) tint += w.tints[w.face_indices[k]];
+                        for (uint32_t k = w.face_offsets[f]; k < w.face_offsets[f + 1]; ++k)
+                            tint += w.tints[w.face_indices[k]];
                         tint /= double(w.face_offsets[f + 1] - w.face_offsets[f]);
                         face_colour[f] = shade_at(w.face_materials[f], tint, w.face_centroids[f], w.face_normals[f]);
                         face_done[f] = 1;
@@ -267,9 +269,12 @@ ErrorModel predict_errors(const Scene& scene, int msaa, const ErrorModelOptions&
                         RaySample& s = ps.render[k];
                         const Hit& h = hits[q][k];
                         dvec3 c;
-                        if (h.hit() && (s.object == o || s.object == UINT32_MAX || h.t < s.t)) c = twin(mode, s.ray, h);
-                        else if (s.object == o) c = behind(s, uint32_t(o));
-                        else c = s.colour;
+                        if (h.hit() && (s.object == o || s.object == UINT32_MAX || h.t < s.t))
+                            c = twin(mode, s.ray, h);
+                        else if (s.object == o)
+                            c = behind(s, uint32_t(o));
+                        else
+                            c = s.colour;
                         render += clamp01(c);
                     }
                     render /= double(ps.render.size());
@@ -279,7 +284,7 @@ ErrorModel predict_errors(const Scene& scene, int msaa, const ErrorModelOptions&
                 opt_o.shading = mode;
                 opt_o.level = level;
                 opt_o.error = sum * model.weight;
-                opt_o.points = mode == Shading::flat ? double(w.face_count())
+                opt_o.points = mode == Shading::flat      ? double(w.face_count())
                                : mode == Shading::gouraud ? double(w.positions.size())
                                                           : oe.pixels;
                 opt_o.triangles = double(w.triangle_count());

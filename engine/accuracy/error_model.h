@@ -43,9 +43,9 @@ struct ErrorModelOptions {
 
 struct ObjectOption {
     Shading shading = Shading::phong;
-    int level = 0;        // 0: the object's own tessellation (meshes, zigzags)
-    double error = 0;     // contribution to the image's mean error, 1/255
-    double points = 0;    // lighting evaluation points (flat: polygons, Gouraud: vertices, Phong: pixels)
+    int level = 0;     // 0: the object's own tessellation (meshes, zigzags)
+    double error = 0;  // contribution to the image's mean error, 1/255
+    double points = 0; // lighting evaluation points (flat: polygons, Gouraud: vertices, Phong: pixels)
     double triangles = 0;
 };
 
@@ -67,7 +67,7 @@ struct LightErrors {
 
 struct SampledPixel {
     int x = 0, y = 0;
-    bool edge = false;    // a silhouette pixel (supersampled truth in image scope)
+    bool edge = false;            // a silhouette pixel (supersampled truth in image scope)
     uint32_t object = UINT32_MAX; // the truth's object at the centre
 };
 
@@ -77,7 +77,7 @@ struct ErrorModel {
     std::vector<SampledPixel> samples; // the pixels used (kept for verification)
     double weight = 0;                 // each sample's share of the image mean (1/M)
     int msaa = 1;
-    double fixed_lights = 0;           // point, spot and directional lights (not chosen)
+    double fixed_lights = 0; // point, spot and directional lights (not chosen)
     double ms = 0;
 };
 

@@ -11,10 +11,14 @@ namespace {
 
 const char* light_type_name(LightType t) {
     switch (t) {
-    case LightType::directional: return "directional";
-    case LightType::point: return "point";
-    case LightType::spot: return "spot";
-    case LightType::area: return "area";
+    case LightType::directional:
+        return "directional";
+    case LightType::point:
+        return "point";
+    case LightType::spot:
+        return "spot";
+    case LightType::area:
+        return "area";
     }
     return "?";
 }
@@ -32,7 +36,8 @@ double parameter(const MotionPath& path, int frame) { return double(frame) / dou
 } // namespace
 
 Status check_motion(const Scene& scene, const MotionPath& path) {
-    if (path.frames < 2) return input_error("--frames: a motion needs at least 2 frames, got " + std::to_string(path.frames));
+    if (path.frames < 2)
+        return input_error("--frames: a motion needs at least 2 frames, got " + std::to_string(path.frames));
     if (!finite(path.from) || !finite(path.to)) return input_error("--from/--to: coordinates must be finite");
     if (path.target == MotionPath::Target::light) {
         if (path.index >= scene.lights.size())
@@ -67,10 +72,16 @@ Scene scene_at_frame(const Scene& scene, const MotionPath& path, int frame) {
     if (path.target == MotionPath::Target::light) {
         Light& l = s.lights[path.index];
         switch (l.type) {
-        case LightType::directional: l.direction = glm::normalize(p); break;
+        case LightType::directional:
+            l.direction = glm::normalize(p);
+            break;
         case LightType::point:
-        case LightType::spot: l.position = p; break;
-        case LightType::area: l.center = p; break;
+        case LightType::spot:
+            l.position = p;
+            break;
+        case LightType::area:
+            l.center = p;
+            break;
         }
         return s;
     }

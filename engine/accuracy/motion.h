@@ -21,11 +21,11 @@ namespace glint {
 struct MotionPath {
     enum class Target { light, object };
     Target target = Target::light;
-    size_t index = 0;      // into scene.lights or scene.objects
+    size_t index = 0; // into scene.lights or scene.objects
     dvec3 from{0.0}, to{0.0};
-    double spin_deg = 0;   // objects only
-    dvec3 axis{0, 1, 0};   // objects only; need not be unit length, must not be zero
-    int frames = 60;       // >= 2
+    double spin_deg = 0; // objects only
+    dvec3 axis{0, 1, 0}; // objects only; need not be unit length, must not be zero
+    int frames = 60;     // >= 2
 };
 
 // Checks the path against the scene: the index exists, frames >= 2, a directional light's

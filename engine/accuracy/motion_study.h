@@ -26,17 +26,16 @@ struct MotionOptions {
 
 struct MotionStudy {
     std::vector<Configuration> configs;
-    std::vector<StabilityMeter> meters;      // one per config, same order
-    std::vector<int> strip_frames;           // frame numbers kept
-    std::vector<std::vector<Image8>> strip;  // [0]: truth, [1 + i]: configs[i]; one image per kept frame
-    double truth_ms = 0;                     // all frames
-    double render_ms = 0;                    // all frames and configurations (prepare + draw)
+    std::vector<StabilityMeter> meters;     // one per config, same order
+    std::vector<int> strip_frames;          // frame numbers kept
+    std::vector<std::vector<Image8>> strip; // [0]: truth, [1 + i]: configs[i]; one image per kept frame
+    double truth_ms = 0;                    // all frames
+    double render_ms = 0;                   // all frames and configurations (prepare + draw)
 };
 
 // The scene is rendered with msaa 1 (the truth samples pixel centres). `progress(done, total)` is
 // called after each frame.
 Result<MotionStudy> run_motion_study(Renderer& renderer, const Scene& scene, const MotionPath& path,
-                                     const MotionOptions& options,
-                                     const std::function<void(int, int)>& progress = {});
+                                     const MotionOptions& options, const std::function<void(int, int)>& progress = {});
 
 } // namespace glint

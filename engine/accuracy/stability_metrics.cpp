@@ -80,7 +80,8 @@ const StabilityFrame& StabilityMeter::add(const ImageF& method, const TruthFrame
     for (size_t i = 0; i < n; ++i) {
         const float* p = &method.rgba[i * 4];
         Y[i] = luminance(p);
-        bool background = std::abs(p[0] - bg[0]) < 1e-6f && std::abs(p[1] - bg[1]) < 1e-6f && std::abs(p[2] - bg[2]) < 1e-6f;
+        bool background =
+            std::abs(p[0] - bg[0]) < 1e-6f && std::abs(p[1] - bg[1]) < 1e-6f && std::abs(p[2] - bg[2]) < 1e-6f;
         domain[i] = truth.interior[i] && !background;
     }
     StabilityFrame fr;
@@ -132,7 +133,8 @@ const StabilityFrame& StabilityMeter::add(const ImageF& method, const TruthFrame
         size_t swept_m = 0, swept_t = 0, pair = 0, flashing = 0;
         for (size_t i = 0; i < n; ++i) {
             if (!domain[i] || !prev_domain_[i]) continue;
-            double dm = double(Y[i]) - double(prev_method_[i]), dt = double(truth.luminance[i]) - double(prev_truth_[i]);
+            double dm = double(Y[i]) - double(prev_method_[i]),
+                   dt = double(truth.luminance[i]) - double(prev_truth_[i]);
             double excess = std::abs(dm) - std::abs(dt);
             flash = std::max(flash, excess);
             ++pair;
@@ -142,7 +144,8 @@ const StabilityFrame& StabilityMeter::add(const ImageF& method, const TruthFrame
         }
         fr.flash = flash * 255.0;
         fr.flash_area = pair ? 100.0 * double(flashing) / double(pair) : 0.0;
-        if (has_edge && prev_has_edge_ && method_lit && prev_method_lit_) fr.edge_crawl = (double(swept_m) - double(swept_t)) / edge_length;
+        if (has_edge && prev_has_edge_ && method_lit && prev_method_lit_)
+            fr.edge_crawl = (double(swept_m) - double(swept_t)) / edge_length;
     }
     prev_method_ = std::move(Y);
     prev_truth_ = truth.luminance;

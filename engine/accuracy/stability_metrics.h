@@ -63,32 +63,32 @@ TruthFrame make_truth_frame(const GroundTruth& truth);
 // from k-1 to k and are NaN at k = 0; every metric is NaN where the definitions above leave it out.
 struct StabilityFrame {
     int frame = 0;
-    double peak = 0, truth_peak = 0;        // 1/255
-    double flicker = kNoValue;              // 1/255
-    double x = kNoValue, y = kNoValue;      // highlight centroid, px
+    double peak = 0, truth_peak = 0;   // 1/255
+    double flicker = kNoValue;         // 1/255
+    double x = kNoValue, y = kNoValue; // highlight centroid, px
     double truth_x = kNoValue, truth_y = kNoValue;
-    double position_error = kNoValue;       // px
-    double step_error = kNoValue;           // px
-    double edge_offset = kNoValue;          // px
-    double edge_crawl = kNoValue;           // px per frame, signed
-    double flash = kNoValue;                // 1/255
-    double flash_area = kNoValue;           // % of the pair's domain
-    double mean_error = 0;                  // 1/255
+    double position_error = kNoValue; // px
+    double step_error = kNoValue;     // px
+    double edge_offset = kNoValue;    // px
+    double edge_crawl = kNoValue;     // px per frame, signed
+    double flash = kNoValue;          // 1/255
+    double flash_area = kNoValue;     // % of the pair's domain
+    double mean_error = 0;            // 1/255
 };
 
 struct StabilitySummary {
     int frames = 0;
-    double flicker_rms = 0, flicker_max = 0;      // 1/255
-    double peak_swing = 0;                        // 1/255
-    double position_rms = 0, position_max = 0;    // px
-    double step_rms = 0, step_max = 0;            // px
+    double flicker_rms = 0, flicker_max = 0;          // 1/255
+    double peak_swing = 0;                            // 1/255
+    double position_rms = 0, position_max = 0;        // px
+    double step_rms = 0, step_max = 0;                // px
     double edge_offset_mean = 0, edge_offset_max = 0; // px
-    double crawl_rms = 0, crawl_max = 0;          // px per frame
-    double flash_rms = 0, flash_max = 0;          // 1/255
-    double flash_area = 0;                        // %
-    double mean_error = 0;                        // 1/255
-    int highlight_frames = 0;                     // frames with a position error
-    int edge_frames = 0;                          // frames with an edge offset
+    double crawl_rms = 0, crawl_max = 0;              // px per frame
+    double flash_rms = 0, flash_max = 0;              // 1/255
+    double flash_area = 0;                            // %
+    double mean_error = 0;                            // 1/255
+    int highlight_frames = 0;                         // frames with a position error
+    int edge_frames = 0;                              // frames with an edge offset
 };
 
 // Feeds one method's frames in order and keeps only the previous frame.

@@ -51,10 +51,10 @@ void mark_pareto(std::vector<SweepPoint>& points) {
 Result<SweepResult> run_sweep(Renderer& renderer, const Scene& scene, const SweepOptions& options,
                               const std::function<void(size_t, size_t)>& progress) {
     SweepResult result;
-    result.has_area_lights = std::any_of(scene.lights.begin(), scene.lights.end(),
-                                         [](const Light& l) { return l.type == LightType::area; });
-    result.has_procedural_shapes = std::any_of(scene.objects.begin(), scene.objects.end(),
-                                               [](const Object& o) { return is_procedural(o.shape); });
+    result.has_area_lights =
+        std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.type == LightType::area; });
+    result.has_procedural_shapes =
+        std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) { return is_procedural(o.shape); });
     std::vector<int> levels = result.has_procedural_shapes ? options.levels : std::vector<int>{0};
     std::vector<int> samples = result.has_area_lights ? options.samples : std::vector<int>{0};
     if (levels.empty()) levels = {0};

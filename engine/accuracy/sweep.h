@@ -17,20 +17,20 @@ struct SweepOptions {
     std::vector<Shading> shadings{Shading::flat, Shading::gouraud, Shading::phong};
     std::vector<int> levels{4, 8, 16, 32, 64};
     std::vector<int> samples{1, 2, 4, 8, 16, 32};
-    int frames = 5;             // timed warm frames per configuration (median reported)
+    int frames = 5; // timed warm frames per configuration (median reported)
     bool exclude_silhouettes = true;
     TruthOptions truth;
 };
 
 struct SweepPoint {
     Configuration config;
-    double median_ms = 0;       // warm frame: record + submit + wait + readback (RGBA8)
-    double mean_error = 0;      // mean abs error vs truth, in 1/255 units (RGB, silhouettes excluded)
-    double max_error = 0;       // in 1/255 units
-    double image_error = 0;     // mean abs error over every pixel, silhouettes against their coverage
+    double median_ms = 0;   // warm frame: record + submit + wait + readback (RGBA8)
+    double mean_error = 0;  // mean abs error vs truth, in 1/255 units (RGB, silhouettes excluded)
+    double max_error = 0;   // in 1/255 units
+    double image_error = 0; // mean abs error over every pixel, silhouettes against their coverage
     double psnr = 0, ssim = 0;
-    double work = 0;            // work_estimate()
-    bool pareto = false;        // no other point is both faster and more accurate
+    double work = 0;     // work_estimate()
+    bool pareto = false; // no other point is both faster and more accurate
 };
 
 struct SweepResult {

@@ -26,7 +26,7 @@ Result<Args> parse_args(const std::vector<std::string>& argv, const std::vector<
     bool only_positional = false;
     for (size_t i = 0; i < argv.size(); ++i) {
         std::string a = argv[i];
-        if (only_positional || a.size() < 2 || a[0] != '-' ) {
+        if (only_positional || a.size() < 2 || a[0] != '-') {
             args.positional.push_back(a);
             continue;
         }
@@ -71,8 +71,10 @@ std::string format_help(const std::string& usage, const std::string& description
         std::string left = "  " + (o.alias.empty() ? "" : o.alias + ", ") + o.name;
         if (!o.value_name.empty()) left += " " + o.value_name;
         s << left;
-        if (left.size() < 30) s << std::string(30 - left.size(), ' ');
-        else s << "\n" << std::string(30, ' ');
+        if (left.size() < 30)
+            s << std::string(30 - left.size(), ' ');
+        else
+            s << "\n" << std::string(30, ' ');
         s << o.help << "\n";
     }
     s << "  -h, --help                  this text\n";

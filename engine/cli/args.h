@@ -32,8 +32,7 @@ struct Args {
 Result<Args> parse_args(const std::vector<std::string>& argv, const std::vector<OptionSpec>& specs,
                         const std::string& command);
 
-std::string format_help(const std::string& usage, const std::string& description,
-                        const std::vector<OptionSpec>& specs);
+std::string format_help(const std::string& usage, const std::string& description, const std::vector<OptionSpec>& specs);
 
 // Parses a whole number / number in [lo, hi]; `what` names the flag in the message.
 Result<long> parse_int(const std::string& text, const std::string& what, long lo, long hi);

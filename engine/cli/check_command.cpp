@@ -89,7 +89,8 @@ struct Progress {
 };
 
 int run_merge(const Args& args, const fs::path& out, bool quiet) {
-    if (args.positional.empty()) return report_usage(input_error("glint check --merge: give the shards' --out folders"));
+    if (args.positional.empty())
+        return report_usage(input_error("glint check --merge: give the shards' --out folders"));
     std::vector<SuiteReport> shards;
     for (const std::string& dir : args.positional) {
         Result<SuiteReport> r = read_suite_report(dir);
@@ -116,7 +117,8 @@ Status bless(const SuiteReport& report) {
     }
     for (const std::string& n : fresh) std::printf("new golden      %s\n", n.c_str());
     for (const std::string& n : changed) std::printf("changed golden  %s\n", n.c_str());
-    for (const std::string& n : report.orphans) std::printf("deleted golden  %s (no case uses it; not removed)\n", n.c_str());
+    for (const std::string& n : report.orphans)
+        std::printf("deleted golden  %s (no case uses it; not removed)\n", n.c_str());
     std::printf("--update: %zu new, %zu changed, %zu deleted\n", fresh.size(), changed.size(), report.orphans.size());
     return Ok{};
 }
@@ -135,7 +137,9 @@ int run_check(const std::vector<std::string>& argv) {
                                "thresholds), and writes DIR/report.json, DIR/junit.xml, DIR/report.html and "
                                "DIR/actual/<case>.png. --shard runs a cost-balanced share of the cases; --merge "
                                "joins the shards' folders into the report an unsharded run writes. See docs/diff.md.",
-                               kSpecs).c_str(), stdout);
+                               kSpecs)
+                       .c_str(),
+                   stdout);
         std::fputs(exit_code_help(), stdout);
         return 0;
     }
@@ -146,16 +150,19 @@ int run_check(const std::vector<std::string>& argv) {
     if (args.has("--shard-count") && !args.has("--shard"))
         return report_usage(input_error("glint check: --shard-count goes with --shard env"));
     if (update && (args.has("--shard") || args.has("--merge")))
-        return report_usage(input_error("glint check: --update blesses the whole suite; it does not go with --shard or --merge"));
+        return report_usage(
+            input_error("glint check: --update blesses the whole suite; it does not go with --shard or --merge"));
     if (update && env_on("CI") && !args.has("--force"))
         return report_usage(input_error("glint check: --update refused: CI is set, and a CI run must not write goldens "
                                         "(add --force if this job is meant to)"));
     if (args.has("--merge")) {
         for (const char* flag : {"--list", "--shard", "--shard-count", "--device", "--no-pipeline-cache"})
-            if (args.has(flag)) return report_usage(input_error(std::string("glint check: ") + flag + " does not go with --merge"));
+            if (args.has(flag))
+                return report_usage(input_error(std::string("glint check: ") + flag + " does not go with --merge"));
         return run_merge(args, out, quiet);
     }
-    if (args.positional.size() != 1) return report_usage(input_error("glint check: expected one suite manifest (SUITE.json)"));
+    if (args.positional.size() != 1)
+        return report_usage(input_error("glint check: expected one suite manifest (SUITE.json)"));
 
     std::optional<ShardSpec> shard;
     if (auto v = args.get("--shard")) {

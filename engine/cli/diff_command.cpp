@@ -50,7 +50,6 @@ const std::vector<OptionSpec> kSpecs = [] {
     return all;
 }();
 
-
 constexpr int kUsageCode = int(DiffCode::usage);
 
 int usage_error(const std::string& message) {
@@ -93,8 +92,8 @@ Comparison compare(const std::string& name, const fs::path& a, const fs::path& b
     co.keep_images = o.out || o.side_by_side || o.html;
     Comparison c = compare_files(name, a, b, co);
     if (c.expected && c.actual && (o.out || o.side_by_side)) {
-        const Image8 map = error_heatmap(c.error, c.actual->width, c.actual->height, c.scale_max,
-                                         c.mask.empty() ? nullptr : &c.mask);
+        const Image8 map =
+            error_heatmap(c.error, c.actual->width, c.actual->height, c.scale_max, c.mask.empty() ? nullptr : &c.mask);
         auto emit = [&](const fs::path& path, const Image8& image) {
             if (Status s = write_image8(path, image); !s) {
                 std::fprintf(stderr, "glint diff: %s\n", s.error().message.c_str());
@@ -113,10 +112,12 @@ Comparison compare(const std::string& name, const fs::path& a, const fs::path& b
 std::set<std::string> list_images(const fs::path& root) {
     std::set<std::string> names;
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
         if (!it->is_regular_file(ec)) continue;
         const std::string ext = lower_extension(it->path());
-        if (ext == ".png" || ext == ".exr" || ext == ".pfm") names.insert(fs::relative(it->path(), root, ec).generic_string());
+        if (ext == ".png" || ext == ".exr" || ext == ".pfm")
+            names.insert(fs::relative(it->path(), root, ec).generic_string());
     }
     return names;
 }
@@ -145,9 +146,11 @@ void print_metrics(const Metrics& m) {
     line("RMSE", [](const ChannelStats& c) { return c.rmse; });
     line("PSNR dB", [](const ChannelStats& c) { return c.psnr; });
     std::printf("  SSIM      %s\n", fmt(m.ssim).c_str());
-    std::printf("  over 1/255 %s%%, over 8/255 %s%%\n", fmt(100.0 * m.over_1_255).c_str(), fmt(100.0 * m.over_8_255).c_str());
+    std::printf("  over 1/255 %s%%, over 8/255 %s%%\n", fmt(100.0 * m.over_1_255).c_str(),
+                fmt(100.0 * m.over_8_255).c_str());
     if (m.overall.x >= 0) {
-        std::printf("  worst pixel (%d, %d) channel %s: expected (", m.overall.x, m.overall.y, names[m.overall.channel]);
+        std::printf("  worst pixel (%d, %d) channel %s: expected (", m.overall.x, m.overall.y,
+                    names[m.overall.channel]);
         for (int c = 0; c < 4; ++c) std::printf("%s%s", c ? ", " : "", fmt(m.worst_expected[size_t(c)]).c_str());
         std::printf(") actual (");
         for (int c = 0; c < 4; ++c) std::printf("%s%s", c ? ", " : "", fmt(m.worst_actual[size_t(c)]).c_str());
@@ -215,7 +218,8 @@ Result<std::vector<IgnoreRect>> take_ignores(std::vector<std::string>& argv) {
         }
         if (n != 4) return input_error("--ignore: expected x0,y0,x1,y1, got '" + v + "'");
         if (r.x1 <= r.x0 || r.y1 <= r.y0)
-            return input_error("--ignore: x1 must exceed x0 and y1 must exceed y0 (x1,y1 are exclusive), got '" + v + "'");
+            return input_error("--ignore: x1 must exceed x0 and y1 must exceed y0 (x1,y1 are exclusive), got '" + v +
+                               "'");
         rects.push_back(r);
     }
     argv = std::move(rest);
@@ -257,16 +261,17 @@ int run_diff(const std::vector<std::string>& argv_in) {
     if (!parsed) return usage_error(parsed.error().message);
     const Args& args = *parsed;
     if (args.help) {
-        std::fputs(format_help("glint diff EXPECTED ACTUAL [options]",
-                               "Compares ACTUAL against EXPECTED (PNG 8/16-bit grey/RGB/RGBA, EXR half/float, or PFM) on the\n"
-                               "0-1 scale, "
-                               "or every image in two folders by relative name. A pixel fails when any channel differs\n"
-                               "by more than --fail; the comparison fails when more pixels fail than --fail-percent and\n"
-                               "--allow-failures allow, or any exceeds --hard-fail. A NaN/Inf that differs always fails.\n"
-                               "See docs/diff.md.",
-                               kSpecs)
-                       .c_str(),
-                   stdout);
+        std::fputs(
+            format_help("glint diff EXPECTED ACTUAL [options]",
+                        "Compares ACTUAL against EXPECTED (PNG 8/16-bit grey/RGB/RGBA, EXR half/float, or PFM) on the\n"
+                        "0-1 scale, "
+                        "or every image in two folders by relative name. A pixel fails when any channel differs\n"
+                        "by more than --fail; the comparison fails when more pixels fail than --fail-percent and\n"
+                        "--allow-failures allow, or any exceeds --hard-fail. A NaN/Inf that differs always fails.\n"
+                        "See docs/diff.md.",
+                        kSpecs)
+                .c_str(),
+            stdout);
         std::fputs(exit_code_help(), stdout);
         return 0;
     }
@@ -283,7 +288,8 @@ int run_diff(const std::vector<std::string>& argv_in) {
         return usage_error("cannot compare a folder with a file: " + a.string() + ", " + b.string());
     if (!folder_mode) {
         for (const auto& [flag, p] : {std::pair{"--out", o.out}, std::pair{"--side-by-side", o.side_by_side}})
-            if (p && p->extension() != ".png") return usage_error(std::string(flag) + ": expected a .png file name, got " + p->string());
+            if (p && p->extension() != ".png")
+                return usage_error(std::string(flag) + ": expected a .png file name, got " + p->string());
     }
 
     std::optional<ImageF> mask_image;
@@ -305,7 +311,7 @@ int run_diff(const std::vector<std::string>& argv_in) {
         for (const std::string& name : all) {
             if (!na.count(name) || !nb.count(name)) {
                 results.push_back(no_comparison(name, (a / name).string(), (b / name).string(), DiffCode::fail,
-                                                 "missing in " + (na.count(name) ? b : a).string()));
+                                                "missing in " + (na.count(name) ? b : a).string()));
                 continue;
             }
             results.push_back(compare(name, a / name, b / name, o, mask_image, true, output_failed));
@@ -356,7 +362,9 @@ int run_diff(const std::vector<std::string>& argv_in) {
             }
             entries.push_back(std::move(*e));
         }
-        if (Status s = write_text(*o.html, html_report(std::move(entries), "glint diff " + a.string() + " " + b.string())); !s) {
+        if (Status s =
+                write_text(*o.html, html_report(std::move(entries), "glint diff " + a.string() + " " + b.string()));
+            !s) {
             std::fprintf(stderr, "glint diff: %s\n", s.error().message.c_str());
             output_failed = true;
         }

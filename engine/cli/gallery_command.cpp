@@ -33,10 +33,13 @@ int run_gallery(const std::vector<std::string>& argv) {
         std::fputs(format_help("glint gallery [GALLERY.json] [--out gallery.png]",
                                "Renders the scenes a gallery file lists (default scenes/gallery.json: the lecture's "
                                "figures) in one process and writes a labelled contact sheet.",
-                               kSpecs).c_str(), stdout);
+                               kSpecs)
+                       .c_str(),
+                   stdout);
         return 0;
     }
-    if (args.positional.size() > 1) return report_usage(input_error("glint gallery: expected at most one gallery file"));
+    if (args.positional.size() > 1)
+        return report_usage(input_error("glint gallery: expected at most one gallery file"));
     std::string spec_path = args.positional.empty() ? "scenes/gallery.json" : args.positional[0];
     std::string out = args.get("--out").value_or("gallery.png");
     if (auto c = check_output_target(out); !c) return report(c.error()); // before rendering anything

@@ -20,7 +20,10 @@ int run_info(const std::vector<std::string>& argv) {
     if (args->help) {
         std::fputs(format_help("glint info [--device NAME|INDEX] [--json]",
                                "Lists the Vulkan devices glint sees, the one it would choose and why the others "
-                               "were not chosen.", specs).c_str(), stdout);
+                               "were not chosen.",
+                               specs)
+                       .c_str(),
+                   stdout);
         return 0;
     }
     DeviceOptions options;
@@ -76,7 +79,8 @@ int run_info(const std::vector<std::string>& argv) {
         std::printf("\n[%u] %s%s\n", d.index, d.name.c_str(), d.chosen ? "  (chosen)" : "");
         std::printf("    type %s, Vulkan %s, driver %s: %s\n", d.type.c_str(), d.api_version.c_str(),
                     d.driver_name.c_str(), d.driver_info.c_str());
-        std::printf("    vendor 0x%04x device 0x%04x driver version 0x%08x\n", d.vendor_id, d.device_id, d.driver_version);
+        std::printf("    vendor 0x%04x device 0x%04x driver version 0x%08x\n", d.vendor_id, d.device_id,
+                    d.driver_version);
         std::printf("    max image %u, push constants %u bytes, storage buffer range %u, colour samples:%s%s\n",
                     d.max_image_dimension_2d, d.max_push_constants_size, d.max_storage_buffer_range,
                     (d.max_color_samples & VK_SAMPLE_COUNT_1_BIT) ? " 1" : "",

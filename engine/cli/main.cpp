@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
     }
     std::string command = argv[1];
     std::vector<std::string> rest(argv + 2, argv + argc);
-    bool reference = std::any_of(rest.begin(), rest.end(), [](const std::string& a) { return a.rfind("--reference", 0) == 0; });
+    bool reference =
+        std::any_of(rest.begin(), rest.end(), [](const std::string& a) { return a.rfind("--reference", 0) == 0; });
     bool compares = command == "diff" || command == "check" || (command == "render" && reference);
     glint::cli::use_exit_table(compares ? ExitTable::comparison : ExitTable::image);
     if (command == "--help" || command == "-h" || command == "help") {

@@ -19,7 +19,8 @@ namespace {
 const std::vector<OptionSpec> kOwnSpecs = {
     {"--out", "-o", "DIR", "folder for motion.csv, motion.json, the charts and motion_strip.png (created)"},
     {"--move", "", "WHAT", "light:N (index) or object:N / object:NAME: what moves (required)"},
-    {"--from", "", "X,Y,Z", "light: start position (directional: direction), default its own; object: start offset, default 0,0,0"},
+    {"--from", "", "X,Y,Z",
+     "light: start position (directional: direction), default its own; object: start offset, default 0,0,0"},
     {"--to", "", "X,Y,Z", "light: end position (directional: direction), required; object: end offset, default --from"},
     {"--spin", "", "DEG", "object: total turn about --axis through its origin over the path, default 0"},
     {"--axis", "", "X,Y,Z", "object: turning axis, default 0,1,0"},
@@ -75,7 +76,9 @@ Result<MotionPath> motion_path(const Args& args, const Scene& scene) {
     if (path.target == MotionPath::Target::light) {
         if (path.index < scene.lights.size()) {
             const Light& l = scene.lights[path.index];
-            path.from = l.type == LightType::directional ? l.direction : l.type == LightType::area ? l.center : l.position;
+            path.from = l.type == LightType::directional ? l.direction
+                        : l.type == LightType::area      ? l.center
+                                                         : l.position;
         }
         if (!args.get("--to")) return input_error("--to: a light path needs an end point");
     }
@@ -111,15 +114,18 @@ int run_motion(const std::vector<std::string>& argv) {
     if (!parsed) return report_usage(parsed.error());
     const Args& args = *parsed;
     if (args.help) {
-        std::fputs(format_help("glint motion SCENE --out DIR --move light:N|object:N [--from X,Y,Z] --to X,Y,Z [options]",
-                               "Moves one light or one object in small steps (linear in the frame number) and renders "
-                               "every frame in each shading x tessellation level and as the ground truth, then "
-                               "measures each method's frame-to-frame stability against the truth's: peak highlight "
-                               "flicker, highlight position jitter, spot edge offset and crawl, flat facet flashing "
-                               "(definitions: docs/motion.md). Writes motion.csv (per frame), motion.json (summary), "
-                               "per-frame charts motion_{peak,position,flash,edge}.{svg,png} and motion_strip.png "
-                               "(frames side by side, the truth above each method).",
-                               kSpecs).c_str(), stdout);
+        std::fputs(
+            format_help("glint motion SCENE --out DIR --move light:N|object:N [--from X,Y,Z] --to X,Y,Z [options]",
+                        "Moves one light or one object in small steps (linear in the frame number) and renders "
+                        "every frame in each shading x tessellation level and as the ground truth, then "
+                        "measures each method's frame-to-frame stability against the truth's: peak highlight "
+                        "flicker, highlight position jitter, spot edge offset and crawl, flat facet flashing "
+                        "(definitions: docs/motion.md). Writes motion.csv (per frame), motion.json (summary), "
+                        "per-frame charts motion_{peak,position,flash,edge}.{svg,png} and motion_strip.png "
+                        "(frames side by side, the truth above each method).",
+                        kSpecs)
+                .c_str(),
+            stdout);
         return 0;
     }
     if (args.positional.size() != 1) return report_usage(input_error("glint motion: expected exactly one scene file"));
@@ -142,7 +148,8 @@ int run_motion(const std::vector<std::string>& argv) {
     options.configs.clear();
     for (int level : levels)
         for (Shading s : shadings) options.configs.push_back({s, level, 0});
-    if (options.configs.size() > 6) return report_usage(input_error("--shadings x --levels: at most 6 configurations (chart colours)"));
+    if (options.configs.size() > 6)
+        return report_usage(input_error("--shadings x --levels: at most 6 configurations (chart colours)"));
     if (auto v = args.get("--strip")) {
         auto n = parse_int(*v, "--strip", 0, 64);
         if (!n) return report_usage(n.error());
@@ -176,7 +183,8 @@ int run_motion(const std::vector<std::string>& argv) {
         {"motion.csv", motion_csv(*study)},
         {"motion.json", motion_json(*study, description, scene->render.width, scene->render.height)}};
     std::vector<Chart> charts = motion_charts(*study, title);
-    for (size_t i = 0; i < charts.size(); ++i) texts.push_back({std::string(motion_chart_names[i]) + ".svg", chart_svg(charts[i])});
+    for (size_t i = 0; i < charts.size(); ++i)
+        texts.push_back({std::string(motion_chart_names[i]) + ".svg", chart_svg(charts[i])});
     for (const auto& [name, text] : texts)
         if (Status s = write_file_atomic(dir / name, text.data(), text.size()); !s) return report_output(s.error());
     for (size_t i = 0; i < charts.size(); ++i)

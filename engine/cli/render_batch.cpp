@@ -36,12 +36,14 @@ std::string batch_options(const Args& args) {
 
 int run_render_batch(const Args& args) {
     // What a single render does besides writing one PNG has no meaning for a batch.
-    for (const char* flag : {"--output", "--float", "--reference", "--update-reference", "--quality", "--tolerance", "--tolerance-scope",
-                             "--error", "--fail", "--fail-percent", "--hard-fail", "--allow-failures", "--warn",
-                             "--warn-percent", "--hard-warn", "--png-depth", "--exr-type", "--background", "--json"})
+    for (const char* flag :
+         {"--output", "--float", "--reference", "--update-reference", "--quality", "--tolerance", "--tolerance-scope",
+          "--error", "--fail", "--fail-percent", "--hard-fail", "--allow-failures", "--warn", "--warn-percent",
+          "--hard-warn", "--png-depth", "--exr-type", "--background", "--json"})
         if (args.has(flag))
             return report_usage(input_error(std::string("glint render: ") + flag + " does not go with --out-dir"));
-    if (args.positional.empty()) return report_usage(input_error("glint render: --out-dir needs at least one scene file"));
+    if (args.positional.empty())
+        return report_usage(input_error("glint render: --out-dir needs at least one scene file"));
     const fs::path out_dir = *args.get("--out-dir");
     if (Status s = check_scene_flags(args); !s) return report_usage(s.error());
     const bool quiet = args.has("--quiet");
@@ -93,7 +95,8 @@ int run_render_batch(const Args& args) {
         p.options = "render " + args.positional[i] + batch_options(args);
         p.scene = args.positional[i];
         p.scene_sha256 = digests[i];
-        if (Status s = write_png(outputs[i], images[i], 6, provenance_text(p)); !s) return finish(report_output(s.error()));
+        if (Status s = write_png(outputs[i], images[i], 6, provenance_text(p)); !s)
+            return finish(report_output(s.error()));
     }
     if (!quiet)
         std::printf("%zu scene(s) rendered in one process in %.0f ms on %s -> %s\n", scenes.size(),

@@ -36,27 +36,34 @@ namespace glint::cli {
 namespace {
 
 const std::vector<OptionSpec> kOwnSpecs = {
-    {"--output", "-o", "OUT", "image to write, by extension: .png (RGBA, 8-bit, linear unless --srgb), .exr (RGBA "
-                              "half, or --exr-type float; HDR), .pfm (RGB float; HDR); '-' writes the PNG to stdout"},
+    {"--output", "-o", "OUT",
+     "image to write, by extension: .png (RGBA, 8-bit, linear unless --srgb), .exr (RGBA "
+     "half, or --exr-type float; HDR), .pfm (RGB float; HDR); '-' writes the PNG to stdout"},
     {"--out-dir", "", "DIR", "batch: render every SCENE given, in one process, to DIR/<scene name>.png"},
     {"--float", "", "OUT", "also write a float image: .pfm or .exr (linear, HDR: not clamped)"},
-    {"--png-depth", "", "8|16", "PNG bits per channel (16: from the float render, clamped, round(v*65535); "
-                                "default 8)"},
+    {"--png-depth", "", "8|16",
+     "PNG bits per channel (16: from the float render, clamped, round(v*65535); "
+     "default 8)"},
     {"--exr-type", "", "half|float", "EXR channel type (default half: 11 significant bits, at most 65504)"},
-    {"--background", "", "scene|transparent", "transparent: alpha 0 where nothing was drawn (PNG straight "
-                                              "alpha, EXR premultiplied; PFM has no alpha); default scene"},
+    {"--background", "", "scene|transparent",
+     "transparent: alpha 0 where nothing was drawn (PNG straight "
+     "alpha, EXR premultiplied; PFM has no alpha); default scene"},
     {"--json", "", "", "print one JSON object describing the render on stdout (and nothing else there)"},
-    {"--quality", "", "MODE", "auto: per object the cheapest shading and tessellation, per area light the fewest samples, and msaa, under --tolerance"},
+    {"--quality", "", "MODE",
+     "auto: per object the cheapest shading and tessellation, per area light the fewest samples, and msaa, under "
+     "--tolerance"},
     {"--tolerance", "", "E", "with --quality auto: mean abs error vs the ground truth, 1/255 units (default 1)"},
-    {"--tolerance-scope", "", "S", "image (every pixel, edges against pixel coverage; default) | interior (silhouettes excluded)"},
+    {"--tolerance-scope", "", "S",
+     "image (every pixel, edges against pixel coverage; default) | interior (silhouettes excluded)"},
     {"--error", "", "", "also report the error against the ground truth (renders it on the CPU)"},
     {"--reference", "", "GOLDEN.png", "compare the PNG with a golden image; exit codes as glint diff"},
     {"--update-reference", "", "", "write the golden when it is missing or differs (never when CI is set)"},
     {"--device", "", "NAME|INDEX", "Vulkan device (default: lavapipe, the CPU device; see glint info)"},
     {"--no-pipeline-cache", "", "", "do not read or write the on-disk VkPipelineCache"},
     {"--quiet", "-q", "", "print nothing on success"},
-    {"--benchmark", "", "N", "after the image, render N warm frames and print one JSON object with their median "
-                             "and min ms, the start-up breakdown, device, triangles and lights (stdout)"},
+    {"--benchmark", "", "N",
+     "after the image, render N warm frames and print one JSON object with their median "
+     "and min ms, the start-up breakdown, device, triangles and lights (stdout)"},
 };
 
 const std::vector<OptionSpec> kSpecs = concat(concat(kOwnSpecs, scene_flag_specs()), diff_policy_specs());
@@ -70,9 +77,9 @@ bool env_on(const char* name) {
 // say where outputs go or what is printed, so the same render to another file name (or with -q)
 // gives the same bytes. Arguments with characters a shell treats specially are single-quoted.
 std::string image_options(const std::vector<std::string>& argv) {
-    static const std::set<std::string> with_value = {"-o", "--output", "--float", "--out-dir", "--reference",
-                                                     "--benchmark"};
-    static const std::set<std::string> boolean = {"--update-reference", "--quiet", "-q", "--json",
+    static const std::set<std::string> with_value = {"-o",        "--output",    "--float",
+                                                     "--out-dir", "--reference", "--benchmark"};
+    static const std::set<std::string> boolean = {"--update-reference",  "--quiet", "-q", "--json",
                                                   "--no-pipeline-cache", "--error"};
     std::string out = "render";
     for (size_t i = 0; i < argv.size(); ++i) {
@@ -98,7 +105,8 @@ Status write_stdout(const std::vector<uint8_t>& bytes) {
     while (done < bytes.size()) {
         const ssize_t n = ::write(STDOUT_FILENO, bytes.data() + done, bytes.size() - done);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return runtime_error(std::string("cannot write the image to standard output: ") + std::strerror(errno));
+        if (n <= 0)
+            return runtime_error(std::string("cannot write the image to standard output: ") + std::strerror(errno));
         done += size_t(n);
     }
     return Ok{};
@@ -110,7 +118,9 @@ struct Output {
     std::filesystem::path path;
     ImageFormat format = ImageFormat::png;
     bool to_stdout = false;
-    const char* format_name() const { return format == ImageFormat::png ? "png" : format == ImageFormat::exr ? "exr" : "pfm"; }
+    const char* format_name() const {
+        return format == ImageFormat::png ? "png" : format == ImageFormat::exr ? "exr" : "pfm";
+    }
 };
 
 // The --reference step, through compare.h: 0 pass, 1 warn, 2 fail, 3 mismatch, 4 missing or
@@ -165,26 +175,29 @@ int run_render(const std::vector<std::string>& argv) {
     if (!parsed) return report_usage(parsed.error());
     const Args& args = *parsed;
     if (args.help) {
-        std::fputs(format_help("glint render SCENE -o OUT.png|OUT.exr|OUT.pfm|- [options]",
-                               "Renders SCENE (a glint scene .json, '-' for a .json scene on stdin, or a model file: "
-                               ".gltf, .glb, .obj) offscreen with Vulkan and writes a PNG, EXR and/or PFM. A model "
-                               "file gets a camera framing it (unless it has one; --camera auto frames it anyway) "
-                               "and, if it has no lights, a default light rig, as does a scene that places a model "
-                               "and has no lights (docs/scene-format.md). Options override the scene file; the "
-                               "camera flags are applied before the rig is set in the camera's frame. Output files are written "
-                               "whole or not at all. PNG and EXR files record what made them (glint version and "
-                               "commit, device, driver, these options, the scene's SHA-256) as text; glint diff "
-                               "prints it on a mismatch.\n\n"
-                               "Output transform, per pixel: colour x 2^--exposure, then --tone-map, then the "
-                               "clamp to [0,1], then the sRGB encode with --srgb. EXR and PFM files (-o or "
-                               "--float) are HDR: the clamp is left out, so with --tone-map none a surface lit "
-                               "above 1 keeps its value (EXR half holds up to 65504). PNG, 16-bit included, is "
-                               "display-referred and clamped. --error measures against a ground truth put "
-                               "through the same exposure, tone map and clamp, i.e. what a viewer sees.\n\n"
-                               "With --out-dir, renders every SCENE given (glint render a.json b.json ... --out-dir "
-                               "DIR) in one process, sharing the device and pipelines. With --reference, the exit "
-                               "code is the comparison's, as glint diff's.",
-                               kSpecs).c_str(), stdout);
+        std::fputs(format_help(
+                       "glint render SCENE -o OUT.png|OUT.exr|OUT.pfm|- [options]",
+                       "Renders SCENE (a glint scene .json, '-' for a .json scene on stdin, or a model file: "
+                       ".gltf, .glb, .obj) offscreen with Vulkan and writes a PNG, EXR and/or PFM. A model "
+                       "file gets a camera framing it (unless it has one; --camera auto frames it anyway) "
+                       "and, if it has no lights, a default light rig, as does a scene that places a model "
+                       "and has no lights (docs/scene-format.md). Options override the scene file; the "
+                       "camera flags are applied before the rig is set in the camera's frame. Output files are written "
+                       "whole or not at all. PNG and EXR files record what made them (glint version and "
+                       "commit, device, driver, these options, the scene's SHA-256) as text; glint diff "
+                       "prints it on a mismatch.\n\n"
+                       "Output transform, per pixel: colour x 2^--exposure, then --tone-map, then the "
+                       "clamp to [0,1], then the sRGB encode with --srgb. EXR and PFM files (-o or "
+                       "--float) are HDR: the clamp is left out, so with --tone-map none a surface lit "
+                       "above 1 keeps its value (EXR half holds up to 65504). PNG, 16-bit included, is "
+                       "display-referred and clamped. --error measures against a ground truth put "
+                       "through the same exposure, tone map and clamp, i.e. what a viewer sees.\n\n"
+                       "With --out-dir, renders every SCENE given (glint render a.json b.json ... --out-dir "
+                       "DIR) in one process, sharing the device and pipelines. With --reference, the exit "
+                       "code is the comparison's, as glint diff's.",
+                       kSpecs)
+                       .c_str(),
+                   stdout);
         std::fputs(exit_code_help(), stdout);
         return 0;
     }
@@ -216,7 +229,8 @@ int run_render(const std::vector<std::string>& argv) {
         return report_usage(input_error("glint render: nothing to write: give -o OUT.png (or .exr, .pfm, -) and/or "
                                         "--float OUT.pfm"));
     if (reference) {
-        if (lower_extension(*reference) != ".png") return report_usage(input_error("--reference " + *reference + ": expected a .png file name"));
+        if (lower_extension(*reference) != ".png")
+            return report_usage(input_error("--reference " + *reference + ": expected a .png file name"));
     }
     const bool to_stdout = std::any_of(outputs.begin(), outputs.end(), [](const Output& o) { return o.to_stdout; });
     if (to_stdout && json)
@@ -226,12 +240,14 @@ int run_render(const std::vector<std::string>& argv) {
     // Outputs that may not be replaced (a device, a FIFO, ...) are refused before any work, so
     // nothing is written when one of two outputs is refused.
     for (const Output& o : outputs)
-        if (!o.to_stdout) if (auto c = check_output_target(o.path); !c) return report(c.error());
+        if (!o.to_stdout)
+            if (auto c = check_output_target(o.path); !c) return report(c.error());
     if (args.has("--update-reference") && !reference)
         return report_usage(input_error("glint render: --update-reference needs --reference GOLDEN.png"));
     ImageWriteOptions write;
     if (auto v = args.get("--png-depth")) {
-        if (*v != "8" && *v != "16") return report_usage(input_error("--png-depth: expected 8 or 16, got '" + *v + "'"));
+        if (*v != "8" && *v != "16")
+            return report_usage(input_error("--png-depth: expected 8 or 16, got '" + *v + "'"));
         write.png_depth = *v == "8" ? 8 : 16;
     }
     if (auto v = args.get("--exr-type")) {
@@ -295,7 +311,9 @@ int run_render(const std::vector<std::string>& argv) {
     options.device.only_default_driver = true;
     options.pipeline_cache = !args.has("--no-pipeline-cache");
     using Clock = std::chrono::steady_clock;
-    auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+    auto ms_since = [](Clock::time_point t) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+    };
     auto t_create = Clock::now();
     auto renderer = Renderer::create(options);
     if (!renderer) return report(renderer.error());
@@ -324,11 +342,19 @@ int run_render(const std::vector<std::string>& argv) {
             const ObjectChoice& c = choice->objects[i];
             nlohmann::ordered_json predicted = nlohmann::ordered_json::array();
             for (const ObjectOption& o : choice->model.objects[i].options)
-                predicted.push_back({{"shading", shading_name(o.shading)}, {"level", o.level}, {"predicted", o.error},
-                                   {"points", o.points}, {"triangles", o.triangles}});
-            q["objects"].push_back({{"name", c.name}, {"shading", shading_name(c.shading)}, {"level", c.level},
-                                    {"predicted", c.predicted}, {"measured", c.measured}, {"why", c.why},
-                                    {"pixels", choice->model.objects[i].pixels}, {"options", predicted}});
+                predicted.push_back({{"shading", shading_name(o.shading)},
+                                     {"level", o.level},
+                                     {"predicted", o.error},
+                                     {"points", o.points},
+                                     {"triangles", o.triangles}});
+            q["objects"].push_back({{"name", c.name},
+                                    {"shading", shading_name(c.shading)},
+                                    {"level", c.level},
+                                    {"predicted", c.predicted},
+                                    {"measured", c.measured},
+                                    {"why", c.why},
+                                    {"pixels", choice->model.objects[i].pixels},
+                                    {"options", predicted}});
         }
         for (const LightChoice& l : choice->lights)
             q["lights"].push_back({{"light", l.light}, {"samples", l.samples}, {"predicted", l.predicted}});
@@ -398,9 +424,12 @@ int run_render(const std::vector<std::string>& argv) {
         Status s = Ok{};
         if (o.format == ImageFormat::png && write.png_depth == 8) {
             Result<std::vector<uint8_t>> bytes = encode_png(*image8, 6, write.text);
-            if (!bytes) s = bytes.error();
-            else if (o.to_stdout) s = write_stdout(*bytes);
-            else s = write_file_atomic(o.path, bytes->data(), bytes->size());
+            if (!bytes)
+                s = bytes.error();
+            else if (o.to_stdout)
+                s = write_stdout(*bytes);
+            else
+                s = write_file_atomic(o.path, bytes->data(), bytes->size());
         } else if (o.to_stdout) {
             Result<std::vector<uint8_t>> bytes = encode_image(ImageFormat::png, *imagef, write);
             s = bytes ? write_stdout(*bytes) : Status(bytes.error());
@@ -435,23 +464,29 @@ int run_render(const std::vector<std::string>& argv) {
         StartupStats st = r.startup();
         // first_frame_ms includes lavapipe's JIT of the pipelines on their first draw; the warm
         // frames' median is the rest of it.
-        j["startup"] = {{"device_ms", create_ms},         {"instance_ms", st.instance_ms},
-                        {"enumerate_ms", st.enumerate_ms}, {"vk_device_ms", st.device_ms},
-                        {"prepare_ms", stats.prepare_ms},  {"first_frame_ms", stats.draw_ms},
-                        {"jit_estimate_ms", std::max(0.0, stats.draw_ms - median)}, {"write_ms", write_ms}};
+        j["startup"] = {{"device_ms", create_ms},
+                        {"instance_ms", st.instance_ms},
+                        {"enumerate_ms", st.enumerate_ms},
+                        {"vk_device_ms", st.device_ms},
+                        {"prepare_ms", stats.prepare_ms},
+                        {"first_frame_ms", stats.draw_ms},
+                        {"jit_estimate_ms", std::max(0.0, stats.draw_ms - median)},
+                        {"write_ms", write_ms}};
         std::printf("%s\n", j.dump().c_str());
     }
     if (!quiet && !json && benchmark_frames == 0) {
         // Where a process's time goes: device creation, scene upload + pipeline, the frame
         // (including lavapipe's shader JIT on a pipeline's first draw), encoding and writing.
         std::string written;
-        for (const Output& o : outputs) written += (written.empty() ? " -> " : ", ") + (o.to_stdout ? std::string("stdout") : o.path.string());
+        for (const Output& o : outputs)
+            written += (written.empty() ? " -> " : ", ") + (o.to_stdout ? std::string("stdout") : o.path.string());
         const std::string tiled = stats.tiles > 1 ? " in " + std::to_string(stats.tiles) + " tiles" : "";
-        std::fprintf(info, "%s: %dx%d %s on %s, %u triangles, %u lights; device %.1f ms, prepare %.1f ms, draw%s %.1f ms, "
+        std::fprintf(info,
+                     "%s: %dx%d %s on %s, %u triangles, %u lights; device %.1f ms, prepare %.1f ms, draw%s %.1f ms, "
                      "write %.1f ms%s\n",
                      args.positional[0].c_str(), scene->render.width, scene->render.height,
-                     shading_summary(*scene).c_str(), r.device().name.c_str(), stats.triangles, stats.lights,
-                     create_ms, stats.prepare_ms, tiled.c_str(), stats.draw_ms, write_ms, written.c_str());
+                     shading_summary(*scene).c_str(), r.device().name.c_str(), stats.triangles, stats.lights, create_ms,
+                     stats.prepare_ms, tiled.c_str(), stats.draw_ms, write_ms, written.c_str());
     }
     if (args.has("--error")) {
         // Both scopes: interior (silhouette pixels excluded) and image (every pixel, against a
@@ -463,11 +498,12 @@ int run_render(const std::vector<std::string>& argv) {
         GroundTruth truth = render_ground_truth(truth_scene, to);
         ErrorSummary e = error_against_truth(*imagef, truth);
         ErrorSummary all = error_against_truth(*imagef, truth, false, false);
-        summary["error"] = {{"mean", e.mean},   {"max", e.max},         {"psnr_db", e.psnr},
-                            {"ssim", e.ssim},   {"image_mean", all.mean}, {"image_max", all.max},
-                            {"truth_ms", truth.stats.ms}};
+        summary["error"] = {
+            {"mean", e.mean},         {"max", e.max},         {"psnr_db", e.psnr},         {"ssim", e.ssim},
+            {"image_mean", all.mean}, {"image_max", all.max}, {"truth_ms", truth.stats.ms}};
         if (!json)
-            std::fprintf(info, "error vs ground truth (%.0f ms on the CPU): interior mean %.3f/255, max %.1f/255, "
+            std::fprintf(info,
+                         "error vs ground truth (%.0f ms on the CPU): interior mean %.3f/255, max %.1f/255, "
                          "PSNR %.1f dB, SSIM %.5f; image (silhouettes against 4x4 coverage) mean %.3f/255, max "
                          "%.1f/255\n",
                          truth.stats.ms, e.mean, e.max, e.psnr, e.ssim, all.mean, all.max);

@@ -41,19 +41,20 @@ Status set_enum(const Args& args, const std::string& flag, E& target,
 
 Status apply_flags(const Args& args, Scene& scene) {
     RenderSettings& r = scene.render;
-    if (Status s = set_enum<Shading>(args, "--shading", r.shading, shading_names);
-        !s)
-        return s;
+    if (Status s = set_enum<Shading>(args, "--shading", r.shading, shading_names); !s) return s;
     // A flag overrides the whole scene, objects that choose their own shading included.
     if (args.has("--shading")) set_scene_shading(scene, r.shading);
     if (Status s = set_enum<SpecularModel>(args, "--specular", r.specular,
                                            {{"phong", SpecularModel::phong}, {"blinn", SpecularModel::blinn}});
         !s)
         return s;
-    if (Status s = set_enum<Viewer>(args, "--viewer", r.viewer, {{"local", Viewer::local}, {"infinite", Viewer::infinite}}); !s)
+    if (Status s =
+            set_enum<Viewer>(args, "--viewer", r.viewer, {{"local", Viewer::local}, {"infinite", Viewer::infinite}});
+        !s)
         return s;
-    if (Status s = set_enum<FlatConvention>(args, "--flat-convention", r.flat_convention,
-                                            {{"centroid", FlatConvention::centroid}, {"provoking", FlatConvention::provoking}});
+    if (Status s = set_enum<FlatConvention>(
+            args, "--flat-convention", r.flat_convention,
+            {{"centroid", FlatConvention::centroid}, {"provoking", FlatConvention::provoking}});
         !s)
         return s;
     if (args.has("--two-sided")) r.two_sided = true;
@@ -132,7 +133,8 @@ Result<CameraRequest> camera_request(const Args& args) {
             c.name = *v;
         }
     }
-    for (auto [flag, target] : {std::pair{"--eye", &c.eye}, std::pair{"--target", &c.target}, std::pair{"--up", &c.up}}) {
+    for (auto [flag, target] :
+         {std::pair{"--eye", &c.eye}, std::pair{"--target", &c.target}, std::pair{"--up", &c.up}}) {
         if (auto v = args.get(flag)) {
             auto x = parse_vec3(flag, *v);
             if (!x) return x.error();
@@ -163,17 +165,22 @@ const std::vector<OptionSpec>& scene_flag_specs() {
         {"--msaa", "", "N", "1 or 4 samples per pixel"},
         {"--area-samples", "", "N", "point samples per area light (overrides the scene)"},
         {"--srgb", "", "", "encode the PNG as sRGB (colours are linear otherwise, like OpenGL)"},
-        {"--no-srgb", "", "", "write linear colour even where the scene or a KHR-lit glTF model's default asks for sRGB"},
+        {"--no-srgb", "", "",
+         "write linear colour even where the scene or a KHR-lit glTF model's default asks for sRGB"},
         {"--exposure", "", "EV", "multiply the colour by 2^EV before the tone map (default 0; scene: render.exposure)"},
-        {"--tone-map", "", "OP", "none | khr-pbr-neutral | aces, after the exposure, before the clamp (default none; "
-                                 "a glTF with KHR lights: khr-pbr-neutral; scene: render.tone_map)"},
-        {"--light-culling", "", "on|off", "Phong: skip, per 32x32 tile, lights that contribute exactly 0 there "
-                                          "(same bytes; default on)"},
-        {"--light-cutoff", "", "E", "Phong: also skip per tile the weakest lights whose bounded contributions add "
-                                    "up to <= E/255 (no pixel moves by more; default 0)"},
+        {"--tone-map", "", "OP",
+         "none | khr-pbr-neutral | aces, after the exposure, before the clamp (default none; "
+         "a glTF with KHR lights: khr-pbr-neutral; scene: render.tone_map)"},
+        {"--light-culling", "", "on|off",
+         "Phong: skip, per 32x32 tile, lights that contribute exactly 0 there "
+         "(same bytes; default on)"},
+        {"--light-cutoff", "", "E",
+         "Phong: also skip per tile the weakest lights whose bounded contributions add "
+         "up to <= E/255 (no pixel moves by more; default 0)"},
         {"--compat", "", "MODE", "gl: reproduce OpenGL fixed-function (Blinn, GL defaults, clamped vertex colours)"},
-        {"--camera", "", "auto|INDEX|NAME", "auto: frame the whole scene from the camera's view direction; INDEX or NAME: "
-                                            "that glTF camera of the model (of a scene's first placed model)"},
+        {"--camera", "", "auto|INDEX|NAME",
+         "auto: frame the whole scene from the camera's view direction; INDEX or NAME: "
+         "that glTF camera of the model (of a scene's first placed model)"},
         {"--eye", "", "X,Y,Z", "camera position (overrides the file's camera)"},
         {"--target", "", "X,Y,Z", "point the camera looks at"},
         {"--up", "", "X,Y,Z", "camera up vector"},
@@ -192,8 +199,8 @@ Result<std::vector<Shading>> parse_shading_list(const std::string& flag, const s
     std::stringstream ss(list);
     std::string item;
     while (std::getline(ss, item, ',')) {
-        const auto* named = std::find_if(shading_names.begin(), shading_names.end(),
-                                         [&](const auto& n) { return item == n.first; });
+        const auto* named =
+            std::find_if(shading_names.begin(), shading_names.end(), [&](const auto& n) { return item == n.first; });
         if (named == shading_names.end())
             return input_error(flag + ": expected flat, gouraud or phong, got '" + item + "'");
         shadings.push_back(named->second);
@@ -204,7 +211,8 @@ Result<std::vector<Shading>> parse_shading_list(const std::string& flag, const s
 
 Status check_scene_flags(const Args& args) {
     LoadOptions load;
-    if (Status s = set_enum<Compat>(args, "--compat", load.compat, {{"gl", Compat::gl}, {"none", Compat::none}}); !s) return s;
+    if (Status s = set_enum<Compat>(args, "--compat", load.compat, {{"gl", Compat::gl}, {"none", Compat::none}}); !s)
+        return s;
     if (auto c = camera_request(args); !c) return c.error();
     Scene scratch;
     return apply_flags(args, scratch);

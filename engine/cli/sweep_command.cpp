@@ -28,7 +28,8 @@ const std::vector<OptionSpec> kOwnSpecs = {
     {"--frames", "", "K", "timed warm frames per configuration (median), default 5"},
     {"--title", "", "TEXT", "chart title (default: the scene file)"},
     {"--auto", "", "LIST", "also chart --quality auto's per-object choice at these tolerances (1/255), e.g. 1,2"},
-    {"--error-scope", "", "S", "the chart's error: interior (silhouettes excluded; default) | image (every pixel, silhouettes against coverage)"},
+    {"--error-scope", "", "S",
+     "the chart's error: interior (silhouettes excluded; default) | image (every pixel, silhouettes against coverage)"},
     {"--device", "", "NAME|INDEX", "Vulkan device (default: lavapipe)"},
     {"--quiet", "-q", "", "no progress bar or summary"},
 };
@@ -39,8 +40,8 @@ void progress_bar(size_t done, size_t total) {
     static const bool tty = isatty(2);
     int width = 40, filled = int(width * done / std::max<size_t>(total, 1));
     if (tty) {
-        std::fprintf(stderr, "\r  [%s%s] %zu/%zu", std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-                     done, total);
+        std::fprintf(stderr, "\r  [%s%s] %zu/%zu", std::string(filled, '#').c_str(),
+                     std::string(width - filled, '.').c_str(), done, total);
         if (done == total) std::fputc('\n', stderr);
     } else if (done == total || done % 10 == 0) {
         std::fprintf(stderr, "  %zu/%zu configurations\n", done, total);
@@ -60,7 +61,9 @@ int run_sweep(const std::vector<std::string>& argv) {
                                "measures its error against the ground truth (mean abs in 1/255 units, RGB, "
                                "silhouette pixels excluded), and writes sweep.csv and an error-vs-time chart with "
                                "the Pareto front (sweep.svg, sweep.png).",
-                               kSpecs).c_str(), stdout);
+                               kSpecs)
+                       .c_str(),
+                   stdout);
         return 0;
     }
     if (args.positional.size() != 1) return report_usage(input_error("glint sweep: expected exactly one scene file"));
@@ -112,11 +115,13 @@ int run_sweep(const std::vector<std::string>& argv) {
     auto renderer = Renderer::create(ro);
     if (!renderer) return report(renderer.error());
     bool quiet = args.has("--quiet");
-    auto result = glint::run_sweep(**renderer, *scene, options, quiet ? std::function<void(size_t, size_t)>{} : progress_bar);
+    auto result =
+        glint::run_sweep(**renderer, *scene, options, quiet ? std::function<void(size_t, size_t)>{} : progress_bar);
     if (!result) return check_validation((*renderer)->validation_messages(), report(result.error()));
 
     std::ostringstream csv;
-    csv << "shading,level,area_samples,median_ms,mean_error_255,max_error_255,psnr_db,ssim,work,pareto,image_error_255\n";
+    csv << "shading,level,area_samples,median_ms,mean_error_255,max_error_255,psnr_db,ssim,work,pareto,image_error_"
+           "255\n";
     for (const SweepPoint& p : result->points)
         csv << shading_name(p.config.shading) << "," << p.config.tessellation << "," << p.config.area_samples << ","
             << p.median_ms << "," << p.mean_error << "," << p.max_error << "," << p.psnr << "," << p.ssim << ","
@@ -160,8 +165,9 @@ int run_sweep(const std::vector<std::string>& argv) {
         char label[32];
         std::snprintf(label, sizeof label, "auto %g", e);
         chart.points.push_back({ms, std::max(err.mean, 1e-3), 3, label, false});
-        csv << "auto " << e << ",per-object,," << ms << "," << error_against_truth(c->image, result->truth, true, false).mean
-            << ",,,," << c->work << ",," << error_against_truth(c->image, result->truth, false, false).mean << "\n";
+        csv << "auto " << e << ",per-object,," << ms << ","
+            << error_against_truth(c->image, result->truth, true, false).mean << ",,,," << c->work << ",,"
+            << error_against_truth(c->image, result->truth, false, false).mean << "\n";
         if (!quiet) std::printf("auto %g: %.2f ms, error %.3f/255 (%s)\n", e, ms, err.mean, c->reason.c_str());
     }
     std::filesystem::path dir(*out);
@@ -169,7 +175,8 @@ int run_sweep(const std::vector<std::string>& argv) {
     std::filesystem::create_directories(dir, ec);
     if (ec) return report_output(runtime_error("cannot create " + dir.string() + ": " + ec.message()));
     std::string csv_text = csv.str(), svg = chart_svg(chart);
-    if (Status s = write_file_atomic(dir / "sweep.csv", csv_text.data(), csv_text.size()); !s) return report_output(s.error());
+    if (Status s = write_file_atomic(dir / "sweep.csv", csv_text.data(), csv_text.size()); !s)
+        return report_output(s.error());
     if (Status s = write_file_atomic(dir / "sweep.svg", svg.data(), svg.size()); !s) return report_output(s.error());
     if (Status s = write_png(dir / "sweep.png", chart_png(chart)); !s) return report_output(s.error());
     if (!quiet) {

@@ -35,17 +35,21 @@ int run_truth(const std::vector<std::string>& argv) {
                                "centres against the exact surfaces (analytic sphere, plane, disk, cylinder, torus, "
                                "box; triangles with interpolated normals otherwise), the same lighting model as "
                                "the shaders, and area lights integrated over their area until converged.",
-                               kSpecs).c_str(), stdout);
+                               kSpecs)
+                       .c_str(),
+                   stdout);
         return 0;
     }
     if (args.positional.size() != 1)
         return report_usage(input_error("glint truth: expected exactly one scene file (see glint truth --help)"));
     auto png = args.get("--output");
     auto pfm = args.get("--float");
-    if (!png && !pfm) return report_usage(input_error("glint truth: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
+    if (!png && !pfm)
+        return report_usage(input_error("glint truth: nothing to write: give -o OUT.png and/or --float OUT.pfm"));
     if (Status s = check_scene_flags(args); !s) return report_usage(s.error());
     for (const auto& out : {png, pfm}) // refused before the (long) work, and before either is written
-        if (out) if (auto c = check_output_target(*out); !c) return report(c.error());
+        if (out)
+            if (auto c = check_output_target(*out); !c) return report(c.error());
     auto scene = load_scene_with_flags(args.positional[0], args, args.has("--quiet"));
     if (!scene) return report(scene.error());
     TruthOptions options;
@@ -61,16 +65,16 @@ int run_truth(const std::vector<std::string>& argv) {
     }
     GroundTruth truth = render_ground_truth(*scene, options);
     if (png) {
-        if (Status s = write_png(*png, to_image8(truth.image, scene->render.srgb)); !s)
-            return report_output(s.error());
+        if (Status s = write_png(*png, to_image8(truth.image, scene->render.srgb)); !s) return report_output(s.error());
     }
     if (pfm) {
         if (Status s = write_pfm(*pfm, truth.image); !s) return report_output(s.error());
     }
     if (!args.has("--quiet"))
-        std::printf("%s: truth %dx%d in %.0f ms, %zu area-light integrals (highest order %d, %zu not converged to %g)\n",
-                    args.positional[0].c_str(), scene->render.width, scene->render.height, truth.stats.ms,
-                    truth.stats.integrals, truth.stats.highest_order, truth.stats.unconverged, options.tolerance);
+        std::printf(
+            "%s: truth %dx%d in %.0f ms, %zu area-light integrals (highest order %d, %zu not converged to %g)\n",
+            args.positional[0].c_str(), scene->render.width, scene->render.height, truth.stats.ms,
+            truth.stats.integrals, truth.stats.highest_order, truth.stats.unconverged, options.tolerance);
     return 0;
 }
 

@@ -30,7 +30,8 @@ ChannelLayout probe_layout(const fs::path& path) {
     l.colour = (type & 2) != 0;
     l.alpha = (type & 4) != 0;
     for (size_t pos = 8; pos + 8 <= b.size();) {
-        const uint32_t len = uint32_t(b[pos]) << 24 | uint32_t(b[pos + 1]) << 16 | uint32_t(b[pos + 2]) << 8 | b[pos + 3];
+        const uint32_t len =
+            uint32_t(b[pos]) << 24 | uint32_t(b[pos + 1]) << 16 | uint32_t(b[pos + 2]) << 8 | b[pos + 3];
         const std::string tag(reinterpret_cast<const char*>(&b[pos + 4]), 4);
         if (tag == "IDAT") break;
         if (tag == "tRNS") l.alpha = true;
@@ -104,7 +105,8 @@ Comparison compare_images(const std::string& name, const CompareImage& expected,
         mask.assign(size_t(ia.width) * size_t(ia.height), 0);
         if (o.mask) {
             if (o.mask->width != ia.width || o.mask->height != ia.height)
-                return done(DiffCode::mismatch, "the mask is " + size_text(*o.mask) + ", the images are " + size_text(ia));
+                return done(DiffCode::mismatch,
+                            "the mask is " + size_text(*o.mask) + ", the images are " + size_text(ia));
             for (size_t i = 0; i < mask.size(); ++i) {
                 const float* p = &o.mask->rgba[i * 4];
                 mask[i] = std::max({p[0], p[1], p[2]}) >= 0.5f ? 1 : 0;

@@ -13,11 +13,21 @@ std::string xml_escape(const std::string& s) {
     std::string out;
     for (char ch : s) {
         switch (ch) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&apos;";
+            break;
         default:
             // XML 1.0 forbids most control characters even escaped; drop them.
             if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\n' || ch == '\t') out += ch;
@@ -45,8 +55,10 @@ std::string junit_xml(const std::vector<Comparison>& cs, const std::string& suit
     size_t failures = 0, errors = 0;
     double total = 0.0;
     for (const Comparison& c : cs) {
-        if (is_error(c.code)) ++errors;
-        else if (c.code != DiffCode::pass && c.code != DiffCode::warn) ++failures;
+        if (is_error(c.code))
+            ++errors;
+        else if (c.code != DiffCode::pass && c.code != DiffCode::warn)
+            ++failures;
         total += c.seconds;
     }
     std::ostringstream s;
@@ -88,8 +100,8 @@ Result<ReportEntry> report_entry(const Comparison& c) {
     e.reason = c.reason;
     e.metrics = c.metrics;
     if (c.expected && c.actual) {
-        const Image8 map = error_heatmap(c.error, c.actual->width, c.actual->height, c.scale_max,
-                                         c.mask.empty() ? nullptr : &c.mask);
+        const Image8 map =
+            error_heatmap(c.error, c.actual->width, c.actual->height, c.scale_max, c.mask.empty() ? nullptr : &c.mask);
         for (auto [image, out] : {std::pair{to_display(*c.expected), &e.expected_png},
                                   std::pair{to_display(*c.actual), &e.actual_png}, std::pair{map, &e.diff_png}}) {
             Result<std::vector<uint8_t>> bytes = png_bytes(image);

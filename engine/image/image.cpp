@@ -18,14 +18,12 @@ namespace {
 // (including negatives) use the linear segment, so the curve is odd-extended there rather than
 // producing NaN from pow of a negative; NaN passes through.
 double srgb_encode_d(double linear) {
-    if (linear <= 0.0031308)
-        return 12.92 * linear;
+    if (linear <= 0.0031308) return 12.92 * linear;
     return 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
 double srgb_decode_d(double encoded) {
-    if (encoded <= 0.04045)
-        return encoded / 12.92;
+    if (encoded <= 0.04045) return encoded / 12.92;
     return std::pow((encoded + 0.055) / 1.055, 2.4);
 }
 
@@ -57,8 +55,7 @@ Image8 to_image8(const ImageF& image, bool srgb) {
         // Alpha is coverage, not colour: it is never sRGB-encoded. Encoding after clamping
         // keeps the curve on its defined domain.
         const bool is_alpha = (i % 4) == 3;
-        if (srgb && !is_alpha)
-            v = clamp01(srgb_encode_d(v));
+        if (srgb && !is_alpha) v = clamp01(srgb_encode_d(v));
         out.rgba[i] = quantize(v);
     }
     return out;
@@ -68,8 +65,7 @@ ImageF to_imagef(const Image8& image) {
     ImageF out(image.width, image.height);
     assert(image.rgba.size() == out.rgba.size());
     const size_t n = out.rgba.size();
-    for (size_t i = 0; i < n; ++i)
-        out.rgba[i] = float(image.rgba[i]) / 255.0f; // as stored: no sRGB decoding
+    for (size_t i = 0; i < n; ++i) out.rgba[i] = float(image.rgba[i]) / 255.0f; // as stored: no sRGB decoding
     return out;
 }
 

@@ -84,8 +84,10 @@ struct ReadContext {
 // "<file>: invalid EXR file (<what>)", with OpenEXR's own message when it gave one.
 Error invalid(const std::filesystem::path& path, const ReadContext& r, exr_result_t code, const std::string& what) {
     std::string detail = what;
-    if (!r.memory.message.empty()) detail += ": " + r.memory.message;
-    else if (code != EXR_ERR_SUCCESS) detail += ": " + std::string(exr_get_default_error_message(code));
+    if (!r.memory.message.empty())
+        detail += ": " + r.memory.message;
+    else if (code != EXR_ERR_SUCCESS)
+        detail += ": " + std::string(exr_get_default_error_message(code));
     return input_error(path.string() + ": invalid EXR file (" + detail + ")");
 }
 
@@ -165,12 +167,15 @@ Status decode_chunk(const std::filesystem::path& path, ReadContext& r, const exr
         if (source[slot] < 0) continue;
         const float* src = scratch.data() + offset[size_t(source[slot])];
         for (int j = 0; j < cinfo.height; ++j)
-            for (int i = 0; i < cinfo.width; ++i) image.at(x + i, y + j)[slot] = src[size_t(j) * size_t(cinfo.width) + size_t(i)];
+            for (int i = 0; i < cinfo.width; ++i)
+                image.at(x + i, y + j)[slot] = src[size_t(j) * size_t(cinfo.width) + size_t(i)];
     }
     return Ok{};
 }
 
-uint32_t le32(const uint8_t* p) { return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24; }
+uint32_t le32(const uint8_t* p) {
+    return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
 
 } // namespace
 
@@ -236,12 +241,15 @@ Result<ImageHeader> parse_exr_header(const std::filesystem::path& path, const st
         if (pos >= b.size()) return bad("ends before the end of the header");
         if (b[pos] == 0) break;
         std::string name, type;
-        if (!read_string(name) || name.empty()) return bad("attribute name longer than " + std::to_string(max_name) + " or cut off");
+        if (!read_string(name) || name.empty())
+            return bad("attribute name longer than " + std::to_string(max_name) + " or cut off");
         if (!read_string(type) || type.empty()) return bad("attribute " + name + ": type name too long or cut off");
         if (pos + 4 > b.size()) return bad("attribute " + name + ": size cut off");
         const uint32_t size = le32(&b[pos]);
         pos += 4;
-        if (size > b.size() - pos) return bad("attribute " + name + " declares " + std::to_string(size) + " bytes, past the end of the header");
+        if (size > b.size() - pos)
+            return bad("attribute " + name + " declares " + std::to_string(size) +
+                       " bytes, past the end of the header");
         if (name == "dataWindow") {
             if (found) return bad("dataWindow given twice");
             if (type != "box2i" || size != 16) return bad("dataWindow is not a box2i");
@@ -296,15 +304,18 @@ Result<ImageF> decode_exr(const std::filesystem::path& path, const std::vector<u
         if (e.x_sampling != 1 || e.y_sampling != 1)
             return input_error(path.string() + ": EXR channel " + name + " is subsampled, which glint does not read");
         if (e.pixel_type != EXR_PIXEL_HALF && e.pixel_type != EXR_PIXEL_FLOAT)
-            return input_error(path.string() + ": EXR channel " + name + " is uint; glint reads half or float channels");
-        if (!std::strcmp(name, "Y")) has_y = true;
-        else has[slot] = true;
+            return input_error(path.string() + ": EXR channel " + name +
+                               " is uint; glint reads half or float channels");
+        if (!std::strcmp(name, "Y"))
+            has_y = true;
+        else
+            has[slot] = true;
     }
     const bool grey = !has[0] && !has[1] && !has[2] && has_y;
     if (!has[0] && !has[1] && !has[2] && !grey)
-        return input_error(path.string() + ": EXR has no R, G, B or Y channel (channels: " + (names.empty() ? "none" : names) + ")");
-    if (grey && has_chroma)
-        return input_error(path.string() + ": luminance/chroma EXR (Y, RY, BY) is not supported");
+        return input_error(path.string() +
+                           ": EXR has no R, G, B or Y channel (channels: " + (names.empty() ? "none" : names) + ")");
+    if (grey && has_chroma) return input_error(path.string() + ": luminance/chroma EXR (Y, RY, BY) is not supported");
 
     // The pixels must be in the file before the image is allocated: a small header may declare
     // 16384 x 8192 (2 GiB of float RGBA) and hold no pixels. So the chunk offset table (8 bytes a
@@ -314,9 +325,10 @@ Result<ImageF> decode_exr(const std::filesystem::path& path, const std::vector<u
     rv = exr_get_chunk_count(r.ctx, 0, &chunk_count);
     if (rv != EXR_ERR_SUCCESS || chunk_count <= 0) return invalid(path, r, rv, "chunk count");
     if (uint64_t(chunk_count) * 8 > bytes.size())
-        return input_error(path.string() + ": invalid EXR file (declares " + std::to_string(w) + "x" + std::to_string(hh) +
-                           " pixels in " + std::to_string(chunk_count) + " chunks, but the file's " +
-                           std::to_string(bytes.size()) + " bytes cannot hold their offset table)");
+        return input_error(path.string() + ": invalid EXR file (declares " + std::to_string(w) + "x" +
+                           std::to_string(hh) + " pixels in " + std::to_string(chunk_count) +
+                           " chunks, but the file's " + std::to_string(bytes.size()) +
+                           " bytes cannot hold their offset table)");
     int32_t lines = 0;
     uint32_t tw = 0, th = 0;
     if (storage == EXR_STORAGE_SCANLINE) {
@@ -337,7 +349,8 @@ Result<ImageF> decode_exr(const std::filesystem::path& path, const std::vector<u
                 exr_chunk_info_t cinfo{};
                 const exr_result_t e = exr_read_scanline_chunk_info(r.ctx, 0, int(y), &cinfo);
                 if (e != EXR_ERR_SUCCESS) return invalid(path, r, e, "chunk at line " + std::to_string(y));
-                if (Status s = f(cinfo, int(int64_t(cinfo.start_x) - dw.min.x), int(int64_t(cinfo.start_y) - dw.min.y)); !s)
+                if (Status s = f(cinfo, int(int64_t(cinfo.start_x) - dw.min.x), int(int64_t(cinfo.start_y) - dw.min.y));
+                    !s)
                     return s;
             }
         } else {

@@ -19,8 +19,10 @@ Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
     constexpr uintmax_t max_file_bytes = uintmax_t(16) << 20;
     std::error_code ec;
     std::filesystem::file_status status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) return input_error(path.string() + ": cannot open the gallery file: no such file");
-    if (!std::filesystem::is_regular_file(status)) return input_error(path.string() + ": cannot open the gallery file: not a regular file");
+    if (ec || !std::filesystem::exists(status))
+        return input_error(path.string() + ": cannot open the gallery file: no such file");
+    if (!std::filesystem::is_regular_file(status))
+        return input_error(path.string() + ": cannot open the gallery file: not a regular file");
     if (uintmax_t size = std::filesystem::file_size(path, ec); !ec && size > max_file_bytes)
         return input_error(path.string() + ": the gallery file is " + std::to_string(size) + " bytes, at most " +
                            std::to_string(max_file_bytes));
@@ -37,12 +39,14 @@ Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
         spec.title = r.string("title").value_or("");
         spec.columns = r.integer("columns", 1, 64).value_or(4);
         if (const Json* cell = r.get("cell")) {
-            if (!cell->is_array() || cell->size() != 2) fail("cell", "expected [width, height], got " + describe(*cell));
+            if (!cell->is_array() || cell->size() != 2)
+                fail("cell", "expected [width, height], got " + describe(*cell));
             spec.cell_width = read_int((*cell)[0], "cell[0]", 16, 4096);
             spec.cell_height = read_int((*cell)[1], "cell[1]", 16, 4096);
         }
         const Json& entries = r.require("entries", "a gallery lists its scenes");
-        if (!entries.is_array() || entries.empty()) fail("entries", "expected a non-empty array, got " + describe(entries));
+        if (!entries.is_array() || entries.empty())
+            fail("entries", "expected a non-empty array, got " + describe(entries));
         std::filesystem::path base = path.parent_path();
         for (size_t i = 0; i < entries.size(); ++i) {
             std::string p = index_path("entries", i);
@@ -51,7 +55,8 @@ Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
             std::string scene = read_string(e.require("scene", "each entry names a scene file"), e.path_of("scene"));
             std::filesystem::path rel(scene);
             if (rel.is_absolute() || scene.find("..") != std::string::npos || scene.find(':') != std::string::npos)
-                fail(e.path_of("scene"), "must be a relative path inside the gallery's folder, got " + describe(Json(scene)));
+                fail(e.path_of("scene"),
+                     "must be a relative path inside the gallery's folder, got " + describe(Json(scene)));
             entry.scene = base / rel;
             if (std::error_code exists_ec; !std::filesystem::is_regular_file(entry.scene, exists_ec))
                 fail(e.path_of("scene"), "no such scene file " + entry.scene.string());
@@ -61,7 +66,8 @@ Result<GallerySpec> load_gallery_spec(const std::filesystem::path& path) {
             entry.area_samples = e.integer("area_samples", 1, 4096);
             if (const Json* s = e.get("pattern"))
                 entry.pattern = read_enum<SamplePattern>(*s, e.path_of("pattern"),
-                                                         {{"grid", SamplePattern::grid}, {"corners", SamplePattern::corners},
+                                                         {{"grid", SamplePattern::grid},
+                                                          {"corners", SamplePattern::corners},
                                                           {"low-discrepancy", SamplePattern::low_discrepancy}});
             e.finish();
             spec.entries.push_back(entry);

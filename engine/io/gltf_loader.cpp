@@ -54,8 +54,8 @@ constexpr double pi = 3.14159265358979323846;
 // with Kd = albedo, so Id = color * intensity / pi makes the diffuse term the viewer's.
 // Documented in scene-format.md.
 constexpr double light_intensity_scale = 1.0 / pi;
-constexpr double max_light_value = 1e6;     // = the scene file's limit on light colours
-constexpr size_t max_nodes = 1 << 20;       // nodes instanced while walking the scene
+constexpr double max_light_value = 1e6; // = the scene file's limit on light colours
+constexpr size_t max_nodes = 1 << 20;   // nodes instanced while walking the scene
 
 struct GltfError {
     std::string what;
@@ -70,13 +70,20 @@ std::string num(double v) { return json_io::format_number(v); }
 
 const char* mode_name(int mode) {
     switch (mode) {
-    case TINYGLTF_MODE_POINTS: return "POINTS";
-    case TINYGLTF_MODE_LINE: return "LINES";
-    case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
-    case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
-    case TINYGLTF_MODE_TRIANGLES: return "TRIANGLES";
-    case TINYGLTF_MODE_TRIANGLE_STRIP: return "TRIANGLE_STRIP";
-    case TINYGLTF_MODE_TRIANGLE_FAN: return "TRIANGLE_FAN";
+    case TINYGLTF_MODE_POINTS:
+        return "POINTS";
+    case TINYGLTF_MODE_LINE:
+        return "LINES";
+    case TINYGLTF_MODE_LINE_LOOP:
+        return "LINE_LOOP";
+    case TINYGLTF_MODE_LINE_STRIP:
+        return "LINE_STRIP";
+    case TINYGLTF_MODE_TRIANGLES:
+        return "TRIANGLES";
+    case TINYGLTF_MODE_TRIANGLE_STRIP:
+        return "TRIANGLE_STRIP";
+    case TINYGLTF_MODE_TRIANGLE_FAN:
+        return "TRIANGLE_FAN";
     }
     return nullptr;
 }
@@ -92,11 +99,13 @@ std::string percent_decode(const std::string& s) {
     };
     std::string out;
     for (size_t i = 0; i < s.size(); ++i) {
-        if (s[i] == '+') out += ' ';
+        if (s[i] == '+')
+            out += ' ';
         else if (s[i] == '%' && s.size() > i + 2) {
             out += char((hex(s[i + 1]) << 4) | hex(s[i + 2]));
             i += 2;
-        } else out += s[i];
+        } else
+            out += s[i];
     }
     return out;
 }
@@ -192,9 +201,8 @@ std::string glb_json(const std::string& bytes) {
 // each one does). A file that uses any other gets a warning naming it.
 const std::set<std::string>& applied_extensions() {
     static const std::set<std::string> names = {
-        "KHR_lights_punctual", "KHR_materials_specular", "KHR_materials_emissive_strength",
-        "KHR_mesh_quantization",
-        "KHR_texture_transform",
+        "KHR_lights_punctual",   "KHR_materials_specular", "KHR_materials_emissive_strength",
+        "KHR_mesh_quantization", "KHR_texture_transform",
     };
     return names;
 }
@@ -237,8 +245,8 @@ std::string unapplied_extensions_warning(const json_io::Json& doc) {
         if (applied_extensions().count(name)) continue;
         list += (list.empty() ? "" : ", ") + name;
         if (!found.count(name)) continue;
-        if (auto it = doc.find("extensionsUsed"); it == doc.end() || !it->is_array() ||
-                                                  std::find(it->begin(), it->end(), name) == it->end())
+        if (auto it = doc.find("extensionsUsed");
+            it == doc.end() || !it->is_array() || std::find(it->begin(), it->end(), name) == it->end())
             list += " (not listed in extensionsUsed)";
     }
     return list.empty() ? "" : "extensions not applied: " + list;
@@ -260,7 +268,8 @@ FileGate check_document(const std::string& json_text, const fs::path& folder, st
     if (auto a = doc.find("asset"); a != doc.end()) {
         auto v = a->find("version");
         if (v == a->end() || !v->is_string() || v->get<std::string>().rfind("2.", 0) != 0)
-            fail("asset.version: only glTF 2.0 is supported, got " + (v == a->end() ? std::string("none") : json_io::describe(*v)));
+            fail("asset.version: only glTF 2.0 is supported, got " +
+                 (v == a->end() ? std::string("none") : json_io::describe(*v)));
     }
 
     if (auto it = doc.find("extensionsRequired"); it != doc.end() && it->is_array()) {
@@ -315,8 +324,10 @@ FileGate check_document(const std::string& json_text, const fs::path& folder, st
             if (!problem.empty()) fail(path + ": " + problem + ", got " + json_io::describe(*u));
             Result<fs::path> real = model_io::resolve_inside(folder, decoded);
             if (std::strcmp(array, "images") == 0) {
-                if (real) gate.allowed.insert(real->string());
-                else gate.image_problems[i] = "cannot open " + json_io::describe(*u) + ": " + real.error().message;
+                if (real)
+                    gate.allowed.insert(real->string());
+                else
+                    gate.image_problems[i] = "cannot open " + json_io::describe(*u) + ": " + real.error().message;
                 continue;
             }
             if (!real) fail(path + ": cannot open " + json_io::describe(*u) + ": " + real.error().message);
@@ -332,33 +343,46 @@ FileGate check_document(const std::string& json_text, const fs::path& folder, st
 int component_bytes(int type) {
     switch (type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 2;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return 4;
     }
     return 0;
 }
 
 const char* component_name(int type) {
     switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return "UNSIGNED_INT";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return "FLOAT";
     }
     return "?";
 }
 
 int type_components(int type) {
     switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
+    case TINYGLTF_TYPE_SCALAR:
+        return 1;
+    case TINYGLTF_TYPE_VEC2:
+        return 2;
+    case TINYGLTF_TYPE_VEC3:
+        return 3;
+    case TINYGLTF_TYPE_VEC4:
+        return 4;
     }
     return 0; // matrices: no attribute glint reads uses them
 }
@@ -385,7 +409,8 @@ struct AccessorView {
             return v;
         };
         switch (component_type) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return double(load(float()));
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return double(load(float()));
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
             double v = load(uint8_t());
             return normalized ? v / 255.0 : v;
@@ -402,7 +427,8 @@ struct AccessorView {
             double v = load(int16_t());
             return normalized ? std::max(v / 32767.0, -1.0) : v;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return double(load(uint32_t()));
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+            return double(load(uint32_t()));
         }
         return 0.0;
     }
@@ -411,7 +437,8 @@ struct AccessorView {
         if (!data) return 0;
         const unsigned char* p = data + i * stride;
         switch (component_type) {
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return *p;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
             uint16_t v;
             std::memcpy(&v, p, 2);
@@ -499,8 +526,8 @@ private:
         // are checked against a bound first).
         if (uint64_t(bv.byteOffset) > buffer_size || uint64_t(bv.byteLength) > buffer_size - bv.byteOffset) {
             fail(view_name + ": byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
-                 std::to_string(bv.byteLength) + " is past the end of " + idx("buffers", size_t(bv.buffer)) +
-                 " (" + std::to_string(buffer_size) + " bytes)");
+                 std::to_string(bv.byteLength) + " is past the end of " + idx("buffers", size_t(bv.buffer)) + " (" +
+                 std::to_string(buffer_size) + " bytes)");
         }
         stride = bv.byteStride == 0 || packed ? element : uint64_t(bv.byteStride);
         if (stride < element || stride > 252) {
@@ -511,8 +538,8 @@ private:
         // are bounded above, so this cannot overflow.
         uint64_t end = uint64_t(count - 1) * stride + element;
         if (byte_offset > bv.byteLength || end > uint64_t(bv.byteLength) - byte_offset) {
-            fail(name + ": reads past the end of its bufferView: byteOffset " + std::to_string(byte_offset) +
-                 " + " + std::to_string(count) + " elements at stride " + std::to_string(stride) + " need " +
+            fail(name + ": reads past the end of its bufferView: byteOffset " + std::to_string(byte_offset) + " + " +
+                 std::to_string(count) + " elements at stride " + std::to_string(stride) + " need " +
                  std::to_string(byte_offset + end) + " bytes, but " + view_name + " has " +
                  std::to_string(bv.byteLength));
         }
@@ -530,13 +557,17 @@ private:
         int components = type_components(a.type);
         if (std::find(rule.types.begin(), rule.types.end(), a.type) == rule.types.end() || components == 0) {
             std::string allowed;
-            for (int t : rule.types) allowed += (allowed.empty() ? "" : " or ") + std::string(t == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC" + std::to_string(type_components(t)));
+            for (int t : rule.types)
+                allowed +=
+                    (allowed.empty() ? "" : " or ") +
+                    std::string(t == TINYGLTF_TYPE_SCALAR ? "SCALAR" : "VEC" + std::to_string(type_components(t)));
             fail(name + ": type must be " + allowed);
         }
         if (std::find(rule.component_types.begin(), rule.component_types.end(), a.componentType) ==
             rule.component_types.end()) {
             std::string allowed;
-            for (int t : rule.component_types) allowed += (allowed.empty() ? "" : ", ") + std::string(component_name(t));
+            for (int t : rule.component_types)
+                allowed += (allowed.empty() ? "" : ", ") + std::string(component_name(t));
             fail(name + ": componentType " + std::to_string(a.componentType) + " is not allowed here; expected " +
                  allowed);
         }
@@ -584,8 +615,8 @@ private:
         const uint64_t zero_limit = std::max<uint64_t>(65536, 16 * uint64_t(sp.count));
         if (a.bufferView < 0 && a.count > zero_limit) {
             fail(idx("accessors", size_t(index)) + ".count: " + std::to_string(a.count) +
-                 " elements without a bufferView, but only " + std::to_string(sp.count) +
-                 " substituted: at most " + std::to_string(zero_limit) + " (max(65536, 16 x sparse.count))");
+                 " elements without a bufferView, but only " + std::to_string(sp.count) + " substituted: at most " +
+                 std::to_string(zero_limit) + " (max(65536, 16 x sparse.count))");
         }
         const int ict = sp.indices.componentType;
         if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
@@ -652,7 +683,8 @@ private:
         int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
         const char* mode_text = mode_name(mode);
         if (!mode_text) fail(path + ": mode " + std::to_string(prim.mode) + " is not a glTF primitive mode");
-        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+            mode != TINYGLTF_MODE_TRIANGLE_FAN) {
             fail(path + ": mode " + std::string(mode_text) + " is not supported; only triangles, strips and fans");
         }
         if (!prim.targets.empty()) morph_targets_ = true;
@@ -687,9 +719,10 @@ private:
         bool has_normals = false;
         if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
             const std::string name = path + ".attributes.NORMAL";
-            AccessorView nv = view(it->second, name,
-                                   {{TINYGLTF_TYPE_VEC3},
-                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT}});
+            AccessorView nv =
+                view(it->second, name,
+                     {{TINYGLTF_TYPE_VEC3},
+                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT}});
             if (nv.count != n) {
                 fail(name + ": has " + std::to_string(nv.count) + " elements, POSITION has " + std::to_string(n));
             }
@@ -769,8 +802,8 @@ private:
                 uint32_t k = iv.index(i);
                 if (k >= n) {
                     fail(name + " (" + idx("accessors", size_t(prim.indices)) + "): index " + std::to_string(k) +
-                         " at position " + std::to_string(i) + " is out of range; POSITION has " +
-                         std::to_string(n) + " vertices");
+                         " at position " + std::to_string(i) + " is out of range; POSITION has " + std::to_string(n) +
+                         " vertices");
                 }
                 indices[i] = k;
             }
@@ -838,21 +871,36 @@ private:
 
     static std::optional<TextureFilter> filter_of(int gl, bool* mipmaps, TextureFilter* mip) {
         switch (gl) {
-        case TINYGLTF_TEXTURE_FILTER_NEAREST: *mipmaps = false; return TextureFilter::nearest;
-        case TINYGLTF_TEXTURE_FILTER_LINEAR: *mipmaps = false; return TextureFilter::linear;
-        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST: *mip = TextureFilter::nearest; return TextureFilter::nearest;
-        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: *mip = TextureFilter::nearest; return TextureFilter::linear;
-        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: *mip = TextureFilter::linear; return TextureFilter::nearest;
-        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: *mip = TextureFilter::linear; return TextureFilter::linear;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST:
+            *mipmaps = false;
+            return TextureFilter::nearest;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR:
+            *mipmaps = false;
+            return TextureFilter::linear;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+            *mip = TextureFilter::nearest;
+            return TextureFilter::nearest;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+            *mip = TextureFilter::nearest;
+            return TextureFilter::linear;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+            *mip = TextureFilter::linear;
+            return TextureFilter::nearest;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR:
+            *mip = TextureFilter::linear;
+            return TextureFilter::linear;
         }
         return std::nullopt;
     }
 
     static TextureWrap wrap_of(int gl, const std::string& path) {
         switch (gl) {
-        case TINYGLTF_TEXTURE_WRAP_REPEAT: return TextureWrap::repeat;
-        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return TextureWrap::clamp_to_edge;
-        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return TextureWrap::mirrored_repeat;
+        case TINYGLTF_TEXTURE_WRAP_REPEAT:
+            return TextureWrap::repeat;
+        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+            return TextureWrap::clamp_to_edge;
+        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+            return TextureWrap::mirrored_repeat;
         }
         fail(path + ": " + std::to_string(gl) + " is not a glTF wrap mode (10497, 33071 or 33648)");
     }
@@ -868,9 +916,12 @@ private:
         const tinygltf::Sampler& gs = g_.samplers[size_t(index)];
         const std::string sp = idx("samplers", size_t(index));
         if (gs.magFilter >= 0) {
-            if (gs.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) out.mag = TextureFilter::nearest;
-            else if (gs.magFilter == TINYGLTF_TEXTURE_FILTER_LINEAR) out.mag = TextureFilter::linear;
-            else fail(sp + ".magFilter: must be 9728 (NEAREST) or 9729 (LINEAR), got " + std::to_string(gs.magFilter));
+            if (gs.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST)
+                out.mag = TextureFilter::nearest;
+            else if (gs.magFilter == TINYGLTF_TEXTURE_FILTER_LINEAR)
+                out.mag = TextureFilter::linear;
+            else
+                fail(sp + ".magFilter: must be 9728 (NEAREST) or 9729 (LINEAR), got " + std::to_string(gs.magFilter));
         }
         if (gs.minFilter >= 0) {
             std::optional<TextureFilter> f = filter_of(gs.minFilter, &out.mipmaps, &out.mip);
@@ -891,21 +942,23 @@ private:
             }
             const tinygltf::BufferView& bv = g_.bufferViews[size_t(im.bufferView)];
             if (bv.buffer < 0 || size_t(bv.buffer) >= g_.buffers.size()) {
-                fail(idx("bufferViews", size_t(im.bufferView)) + ": buffer " + std::to_string(bv.buffer) + " does not exist");
+                fail(idx("bufferViews", size_t(im.bufferView)) + ": buffer " + std::to_string(bv.buffer) +
+                     " does not exist");
             }
             const std::vector<unsigned char>& data = g_.buffers[size_t(bv.buffer)].data;
             if (uint64_t(bv.byteOffset) > data.size() || uint64_t(bv.byteLength) > data.size() - bv.byteOffset) {
                 fail(path + ": " + idx("bufferViews", size_t(im.bufferView)) + " runs past the end of " +
                      idx("buffers", size_t(bv.buffer)) + " (" + std::to_string(data.size()) + " bytes)");
             }
-            return {data.begin() + std::ptrdiff_t(bv.byteOffset), data.begin() + std::ptrdiff_t(bv.byteOffset + bv.byteLength)};
+            return {data.begin() + std::ptrdiff_t(bv.byteOffset),
+                    data.begin() + std::ptrdiff_t(bv.byteOffset + bv.byteLength)};
         }
         if (im.image.empty()) {
             auto problem = gate_.image_problems.find(index);
-            fail(path + ": " + (problem != gate_.image_problems.end()
-                                    ? problem->second
-                                    : im.uri.empty() ? std::string("has no image data")
-                                                     : "cannot read \"" + im.uri + "\" (missing, unreadable or empty)"));
+            fail(path + ": " +
+                 (problem != gate_.image_problems.end() ? problem->second
+                  : im.uri.empty()                      ? std::string("has no image data")
+                                   : "cannot read \"" + im.uri + "\" (missing, unreadable or empty)"));
         }
         return {im.image.begin(), im.image.end()};
     }
@@ -923,7 +976,8 @@ private:
         if (!decoded) fail(decoded.error().message);
         texels_ += uint64_t(decoded->width) * uint64_t(decoded->height);
         if (texels_ > model_io::max_texels) {
-            fail(path + ": the model's textures have more than " + std::to_string(model_io::max_texels) + " pixels in all");
+            fail(path + ": the model's textures have more than " + std::to_string(model_io::max_texels) +
+                 " pixels in all");
         }
         decoded->name = gi.name.empty() ? name : gi.name;
         decoded->srgb = true; // base colour and emissive are sRGB-encoded colour (glTF 3.9.2)
@@ -951,7 +1005,8 @@ private:
                     fail(ep + "." + key + ": expected 2 numbers");
                 }
                 dvec2 out(v.Get(0).GetNumberAsDouble(), v.Get(1).GetNumberAsDouble());
-                if (!std::isfinite(out.x) || !std::isfinite(out.y) || std::fabs(out.x) > 1e9 || std::fabs(out.y) > 1e9) {
+                if (!std::isfinite(out.x) || !std::isfinite(out.y) || std::fabs(out.x) > 1e9 ||
+                    std::fabs(out.y) > 1e9) {
                     fail(ep + "." + key + ": must be finite");
                 }
                 return out;
@@ -1006,7 +1061,8 @@ private:
             dvec3 base(1.0);
             double alpha = 1.0;
             if (!pbr.baseColorFactor.empty()) {
-                if (pbr.baseColorFactor.size() != 4) fail(path + ".pbrMetallicRoughness.baseColorFactor: expected 4 numbers");
+                if (pbr.baseColorFactor.size() != 4)
+                    fail(path + ".pbrMetallicRoughness.baseColorFactor: expected 4 numbers");
                 for (int c = 0; c < 3; ++c) {
                     base[c] = check(pbr.baseColorFactor[size_t(c)], "pbrMetallicRoughness.baseColorFactor", 0, 1);
                 }
@@ -1020,14 +1076,16 @@ private:
             dvec3 f0(0.04);
             if (auto it = gm.extensions.find("KHR_materials_specular"); it != gm.extensions.end()) {
                 const std::string ext_path = path + ".extensions.KHR_materials_specular";
-                double s = check(factor(it->second, "specularFactor", 1.0, ext_path), "extensions.KHR_materials_specular.specularFactor", 0, 1);
+                double s = check(factor(it->second, "specularFactor", 1.0, ext_path),
+                                 "extensions.KHR_materials_specular.specularFactor", 0, 1);
                 dvec3 color(1.0);
                 if (it->second.IsObject() && it->second.Has("specularColorFactor")) {
                     const tinygltf::Value& c = it->second.Get("specularColorFactor");
                     if (!c.IsArray() || c.ArrayLen() != 3) fail(ext_path + ".specularColorFactor: expected 3 numbers");
                     for (int k = 0; k < 3; ++k) {
                         if (!c.Get(k).IsNumber()) fail(ext_path + ".specularColorFactor: expected 3 numbers");
-                        color[k] = check(c.Get(k).GetNumberAsDouble(), "extensions.KHR_materials_specular.specularColorFactor", 0, max_light_value);
+                        color[k] = check(c.Get(k).GetNumberAsDouble(),
+                                         "extensions.KHR_materials_specular.specularColorFactor", 0, max_light_value);
                     }
                 }
                 f0 = glm::min(f0 * color, dvec3(1.0)) * s;
@@ -1050,8 +1108,9 @@ private:
                 for (int c = 0; c < 3; ++c) emissive[c] = check(gm.emissiveFactor[size_t(c)], "emissiveFactor", 0, 1);
             }
             if (auto it = gm.extensions.find("KHR_materials_emissive_strength"); it != gm.extensions.end()) {
-                emissive *= check(factor(it->second, "emissiveStrength", 1.0, path + ".extensions.KHR_materials_emissive_strength"),
-                                  "extensions.KHR_materials_emissive_strength.emissiveStrength", 0, max_light_value);
+                emissive *= check(
+                    factor(it->second, "emissiveStrength", 1.0, path + ".extensions.KHR_materials_emissive_strength"),
+                    "extensions.KHR_materials_emissive_strength.emissiveStrength", 0, max_light_value);
             }
             m.ke = emissive;
 
@@ -1059,7 +1118,8 @@ private:
             // docs/scene-format.md). The others have no input in the lecture's model.
             m.base_color_texture = texture_ref(pbr.baseColorTexture, path + ".pbrMetallicRoughness.baseColorTexture");
             m.emissive_texture = texture_ref(gm.emissiveTexture, path + ".emissiveTexture");
-            if (pbr.metallicRoughnessTexture.index >= 0 || gm.normalTexture.index >= 0 || gm.occlusionTexture.index >= 0) {
+            if (pbr.metallicRoughnessTexture.index >= 0 || gm.normalTexture.index >= 0 ||
+                gm.occlusionTexture.index >= 0) {
                 textures = true;
             }
             m.alpha = alpha;
@@ -1068,7 +1128,8 @@ private:
                 m.alpha_cutoff = check(gm.alphaCutoff, "alphaCutoff", 0, 1e9);
             } else if (gm.alphaMode == "BLEND") {
                 m.alpha_mode = AlphaMode::blend;
-                model_.warnings.push_back(path + " (\"" + m.name + "\"): alphaMode BLEND is drawn opaque (glint does not blend)");
+                model_.warnings.push_back(path + " (\"" + m.name +
+                                          "\"): alphaMode BLEND is drawn opaque (glint does not blend)");
             } else if (gm.alphaMode != "OPAQUE") {
                 fail(path + ".alphaMode: must be \"OPAQUE\", \"MASK\" or \"BLEND\", got \"" + gm.alphaMode + "\"");
             }
@@ -1090,14 +1151,19 @@ private:
             const tinygltf::Light& gl = g_.lights[i];
             const std::string path = "extensions.KHR_lights_punctual." + idx("lights", i);
             Light light;
-            if (gl.type == "point") light.type = LightType::point;
-            else if (gl.type == "spot") light.type = LightType::spot;
-            else if (gl.type == "directional") light.type = LightType::directional;
-            else fail(path + ".type: unknown light type \"" + gl.type + "\"; glTF defines directional, point and spot");
+            if (gl.type == "point")
+                light.type = LightType::point;
+            else if (gl.type == "spot")
+                light.type = LightType::spot;
+            else if (gl.type == "directional")
+                light.type = LightType::directional;
+            else
+                fail(path + ".type: unknown light type \"" + gl.type + "\"; glTF defines directional, point and spot");
 
             dvec3 color(1.0);
             if (!gl.color.empty()) {
-                if (gl.color.size() != 3) fail(path + ".color: expected 3 numbers, got " + std::to_string(gl.color.size()));
+                if (gl.color.size() != 3)
+                    fail(path + ".color: expected 3 numbers, got " + std::to_string(gl.color.size()));
                 for (int c = 0; c < 3; ++c) {
                     double v = gl.color[size_t(c)];
                     if (!std::isfinite(v) || v < 0 || v > max_light_value) {
@@ -1170,7 +1236,8 @@ private:
         auto finite = [&](const std::vector<double>& v, const char* field, size_t size) {
             if (v.empty()) return false;
             if (v.size() != size) {
-                fail(path + "." + field + ": expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
+                fail(path + "." + field + ": expected " + std::to_string(size) + " numbers, got " +
+                     std::to_string(v.size()));
             }
             for (double x : v) {
                 if (!std::isfinite(x) || std::fabs(x) > model_io::max_coordinate) {
@@ -1294,8 +1361,8 @@ private:
             }
             Object o;
             o.name = prims.size() > 1 ? base + "#" + std::to_string(p) : base;
-            o.shape = MeshShape{prims[p].mesh,
-                                source_ + "#" + idx("meshes", size_t(node.mesh)) + "." + idx("primitives", p)};
+            o.shape =
+                MeshShape{prims[p].mesh, source_ + "#" + idx("meshes", size_t(node.mesh)) + "." + idx("primitives", p)};
             o.transform = world;
             o.material = prims[p].material;
             // glTF: "When normals are not specified, client implementations MUST calculate flat
@@ -1354,9 +1421,11 @@ private:
                 fail(path + ".orthographic.xmag: must be finite and not 0, got " + num(o.xmag));
             if (!std::isfinite(o.ymag) || o.ymag == 0 || std::fabs(o.ymag) > model_io::max_coordinate)
                 fail(path + ".orthographic.ymag: must be finite and not 0, got " + num(o.ymag));
-            if (!std::isfinite(o.znear) || o.znear < 0) fail(path + ".orthographic.znear: must be >= 0, got " + num(o.znear));
+            if (!std::isfinite(o.znear) || o.znear < 0)
+                fail(path + ".orthographic.znear: must be >= 0, got " + num(o.znear));
             if (!std::isfinite(o.zfar) || o.zfar <= o.znear || o.zfar > 1e15)
-                fail(path + ".orthographic.zfar: must be finite and > znear (" + num(o.znear) + "), got " + num(o.zfar));
+                fail(path + ".orthographic.zfar: must be finite and > znear (" + num(o.znear) + "), got " +
+                     num(o.zfar));
             c.projection = Projection::orthographic;
             // The spec asks for non-zero magnifications; a negative one would mirror the image,
             // which no viewer does on purpose: glint takes the size.
@@ -1369,7 +1438,8 @@ private:
             if (!std::isfinite(p.yfov) || p.yfov <= 0 || p.yfov >= pi) {
                 fail(path + ".perspective.yfov: must be in (0, pi), got " + num(p.yfov));
             }
-            if (!std::isfinite(p.znear) || p.znear <= 0) fail(path + ".perspective.znear: must be > 0, got " + num(p.znear));
+            if (!std::isfinite(p.znear) || p.znear <= 0)
+                fail(path + ".perspective.znear: must be > 0, got " + num(p.znear));
             if (!std::isfinite(p.zfar) || (p.zfar != 0 && p.zfar <= p.znear)) {
                 fail(path + ".perspective.zfar: must be > znear (or absent), got " + num(p.zfar));
             }
@@ -1444,8 +1514,8 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
                          : loader.LoadASCIIFromString(&gltf, &err, &warn, bytes->data(), unsigned(bytes->size()),
                                                       folder.string(), tinygltf::REQUIRE_VERSION);
         if (!ok) {
-            return input_error(name + ": tinygltf cannot load the file: " +
-                               one_line(err.empty() ? "(no reason given)" : err));
+            return input_error(name +
+                               ": tinygltf cannot load the file: " + one_line(err.empty() ? "(no reason given)" : err));
         }
         Model model = Loader(gltf, options, path.generic_string(), gate).run();
         if (!extension_warning.empty()) model.warnings.push_back(extension_warning);
@@ -1453,7 +1523,8 @@ Result<Model> load_gltf(const std::filesystem::path& path, const ModelOptions& o
         // that cannot be read is an error above; others are never decoded).
         std::istringstream lines(warn);
         for (std::string line; std::getline(lines, line);) {
-            if (line.empty() || line.find("image") != std::string::npos || line.find("File not found") != std::string::npos) {
+            if (line.empty() || line.find("image") != std::string::npos ||
+                line.find("File not found") != std::string::npos) {
                 continue;
             }
             model.warnings.push_back("tinygltf: " + line);

@@ -11,7 +11,7 @@ Status write_image(const std::filesystem::path& path, const Image8& image, const
     if (!format) return input_error("cannot write " + format.error().message);
     if (*format == ImageFormat::png && options.png_depth == 8 && !options.premultiplied)
         return write_png(path, image, options.png_compression, options.text); // as rendered, no conversion
-    ImageWriteOptions as_values = options; // the bytes are encoded already
+    ImageWriteOptions as_values = options;                                    // the bytes are encoded already
     as_values.srgb = false;
     return write_image(path, to_imagef(image), as_values);
 }

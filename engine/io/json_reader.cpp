@@ -36,9 +36,7 @@ std::string key_path(const std::string& parent, std::string_view key) {
     return parent.empty() ? std::string(key) : parent + "." + std::string(key);
 }
 
-std::string index_path(const std::string& parent, size_t index) {
-    return parent + "[" + std::to_string(index) + "]";
-}
+std::string index_path(const std::string& parent, size_t index) { return parent + "[" + std::to_string(index) + "]"; }
 
 namespace {
 
@@ -91,8 +89,8 @@ bool Range::contains(double v) const {
 
 std::string Range::text() const {
     if (std::isinf(hi)) return std::string(lo_open ? "must be > " : "must be >= ") + format_number(lo);
-    return std::string("must be in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
-           format_number(hi) + (hi_open ? ")" : "]");
+    return std::string("must be in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) +
+           (hi_open ? ")" : "]");
 }
 
 double read_number(const Json& j, const std::string& path, const Range& range) {
@@ -107,8 +105,8 @@ int read_int(const Json& j, const std::string& path, int lo, int hi) {
     double v = j.get<double>();
     if (!std::isfinite(v) || v != std::floor(v)) fail(path, "expected an integer, got " + describe(j));
     if (v < lo || v > hi) {
-        fail(path, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                       "], got " + describe(j));
+        fail(path,
+             "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + describe(j));
     }
     return int(v);
 }
@@ -140,8 +138,7 @@ dvec3 read_color(const Json& j, const std::string& path, double limit) {
     return v;
 }
 
-ObjectReader::ObjectReader(const Json& j, std::string path, std::string_view what)
-    : j_(j), path_(std::move(path)) {
+ObjectReader::ObjectReader(const Json& j, std::string path, std::string_view what) : j_(j), path_(std::move(path)) {
     if (!j_.is_object()) fail(path_, "expected " + std::string(what) + " (a JSON object), got " + describe(j_));
 }
 
@@ -264,9 +261,13 @@ Json parse_json(const std::string& text, int max_depth) {
             }
             break;
         }
-        case E::value: enter_value(); break;
+        case E::value:
+            enter_value();
+            break;
         case E::object_end:
-        case E::array_end: frames.pop_back(); break;
+        case E::array_end:
+            frames.pop_back();
+            break;
         }
         return true;
     };

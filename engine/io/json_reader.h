@@ -38,8 +38,8 @@ std::string describe(const Json& value);
 // 5, 0.25, 1e+300: integers without a fraction, others shortest round-trip.
 std::string format_number(double value);
 
-std::string key_path(const std::string& parent, std::string_view key);  // "a" + "b" -> "a.b"
-std::string index_path(const std::string& parent, size_t index);        // "a" + 2 -> "a[2]"
+std::string key_path(const std::string& parent, std::string_view key); // "a" + "b" -> "a.b"
+std::string index_path(const std::string& parent, size_t index);       // "a" + 2 -> "a[2]"
 
 // The candidate closest to `word` by edit distance if it is close enough to be a likely typo,
 // else empty.

@@ -60,14 +60,14 @@ Result<Model> load_model(const std::filesystem::path& path, const ModelOptions& 
 namespace model_io {
 
 // Far above what a sensible model needs; they bound what a hostile file can make us allocate.
-inline constexpr uint64_t max_file_bytes = uint64_t(512) << 20;   // any one file read
-inline constexpr uint64_t max_total_bytes = uint64_t(1) << 30;    // all files of one model
-inline constexpr uint64_t max_vertices = uint64_t(1) << 24;       // all primitives together
-inline constexpr uint64_t max_faces = uint64_t(1) << 23;          // = the scene file's limit
-inline constexpr size_t max_objects = 100000;                     // = the scene file's limit
-inline constexpr size_t max_lights = 1024;                        // = the scene file's limit
-inline constexpr double max_coordinate = 1e12;                    // |position| after reading
-inline constexpr uint64_t max_texels = uint64_t(1) << 26;         // all decoded texture images (256 MiB RGBA8)
+inline constexpr uint64_t max_file_bytes = uint64_t(512) << 20; // any one file read
+inline constexpr uint64_t max_total_bytes = uint64_t(1) << 30;  // all files of one model
+inline constexpr uint64_t max_vertices = uint64_t(1) << 24;     // all primitives together
+inline constexpr uint64_t max_faces = uint64_t(1) << 23;        // = the scene file's limit
+inline constexpr size_t max_objects = 100000;                   // = the scene file's limit
+inline constexpr size_t max_lights = 1024;                      // = the scene file's limit
+inline constexpr double max_coordinate = 1e12;                  // |position| after reading
+inline constexpr uint64_t max_texels = uint64_t(1) << 26;       // all decoded texture images (256 MiB RGBA8)
 
 // Why `uri` (a reference found inside a model file, already percent-decoded) may not be opened,
 // or empty when it is a plain relative path that stays inside the model's folder. Lexical only.

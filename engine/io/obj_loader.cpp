@@ -25,7 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double max_coefficient = 1e3;  // ka, kd, ks: = the scene file's limit
+constexpr double max_coefficient = 1e3; // ka, kd, ks: = the scene file's limit
 constexpr double max_emission = 1e6;
 constexpr double max_exponent = 1e4;
 
@@ -130,7 +130,8 @@ Result<Model> load_obj(const std::filesystem::path& path) {
     if (!bytes) return bytes.error();
     // What tinyobjloader would misread silently (obj_text_check.h) is refused first.
     ShortFaces short_faces;
-    if (std::string problem = check_obj_text(*bytes, &short_faces); !problem.empty()) return input_error(name + ": " + problem);
+    if (std::string problem = check_obj_text(*bytes, &short_faces); !problem.empty())
+        return input_error(name + ": " + problem);
     try {
         tinyobj::attrib_t attrib;
         std::vector<tinyobj::shape_t> shapes;
@@ -185,7 +186,8 @@ Result<Model> load_obj(const std::filesystem::path& path) {
 
             // Face f's corners start at offsets[f]; check every index before building anything.
             std::vector<size_t> offsets(sm.num_face_vertices.size() + 1, 0);
-            for (size_t f = 0; f < sm.num_face_vertices.size(); ++f) offsets[f + 1] = offsets[f] + sm.num_face_vertices[f];
+            for (size_t f = 0; f < sm.num_face_vertices.size(); ++f)
+                offsets[f + 1] = offsets[f] + sm.num_face_vertices[f];
             if (offsets.back() != sm.indices.size()) {
                 return input_error(name + ": " + shape_name + ": the face list is inconsistent");
             }
@@ -249,8 +251,8 @@ Result<Model> load_obj(const std::filesystem::path& path) {
                         auto [it, inserted] = vertex_of.emplace(key, uint32_t(mesh->positions.size()));
                         if (inserted) {
                             size_t v = size_t(ix.vertex_index);
-                            mesh->positions.push_back(dvec3(attrib.vertices[3 * v], attrib.vertices[3 * v + 1],
-                                                            attrib.vertices[3 * v + 2]));
+                            mesh->positions.push_back(
+                                dvec3(attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]));
                             if (colors) {
                                 mesh->colors.push_back(dvec3(std::max(0.0f, attrib.colors[3 * v]),
                                                              std::max(0.0f, attrib.colors[3 * v + 1]),
@@ -296,8 +298,9 @@ Result<Model> load_obj(const std::filesystem::path& path) {
         // line); say it once, with the count and where the first one is.
         skipped_faces += short_faces.count;
         if (skipped_faces > 0) {
-            model.warnings.push_back(std::to_string(skipped_faces) + " faces with fewer than 3 vertices were skipped" +
-                                     (short_faces.count ? " (the first at line " + std::to_string(short_faces.first_line) + ")" : ""));
+            model.warnings.push_back(
+                std::to_string(skipped_faces) + " faces with fewer than 3 vertices were skipped" +
+                (short_faces.count ? " (the first at line " + std::to_string(short_faces.first_line) + ")" : ""));
         }
         if (lines > 0) model.warnings.push_back("lines and points (l, p) are ignored");
         std::istringstream wl(warn);

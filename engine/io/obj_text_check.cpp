@@ -73,9 +73,7 @@ std::string each_line(const std::string& text, F&& check) {
     return {};
 }
 
-std::string shorten(std::string_view t) {
-    return std::string(t.substr(0, 24)) + (t.size() > 24 ? "..." : "");
-}
+std::string shorten(std::string_view t) { return std::string(t.substr(0, 24)) + (t.size() > 24 ? "..." : ""); }
 
 } // namespace
 

@@ -123,7 +123,8 @@ Result<fs::path> check_output_target(const fs::path& path) {
     if (ec) return refuse("it is a symbolic link that cannot be resolved (" + ec.message() + ")");
     const auto [f_end, r_it] = std::mismatch(folder.begin(), folder.end(), resolved.begin(), resolved.end());
     if (f_end != folder.end() || r_it == resolved.end())
-        return refuse("it is a symbolic link to " + resolved.string() + ", outside the output folder " + folder.string());
+        return refuse("it is a symbolic link to " + resolved.string() + ", outside the output folder " +
+                      folder.string());
     if (::stat(resolved.c_str(), &st) == 0) {
         if (!S_ISREG(st.st_mode))
             return refuse("it is a symbolic link to " + resolved.string() + ", which is " + kind_of(st.st_mode));

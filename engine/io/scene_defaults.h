@@ -36,18 +36,20 @@ struct SceneDefaults {
     double material_shininess;
     Viewer viewer;
     SpecularModel specular;
-    bool specular_forced;             // the file's `render.specular` is overridden
+    bool specular_forced; // the file's `render.specular` is overridden
     FlatConvention flat_convention;
     bool clamp_vertex_colors;
 };
 
 inline SceneDefaults scene_defaults(Compat compat) {
     if (compat == Compat::gl) {
-        return {dvec3(0.2), dvec3(0.2), dvec3(0.8), dvec3(0.0), dvec3(0.0), 0.0,
-                Viewer::infinite, SpecularModel::blinn, true, FlatConvention::provoking, true};
+        return {dvec3(0.2), dvec3(0.2),       dvec3(0.8),           dvec3(0.0), dvec3(0.0),
+                0.0,        Viewer::infinite, SpecularModel::blinn, true,       FlatConvention::provoking,
+                true};
     }
-    return {dvec3(0.05), std::nullopt, dvec3(0.8), dvec3(0.0), dvec3(0.0), 32.0,
-            Viewer::local, SpecularModel::phong, false, FlatConvention::centroid, false};
+    return {dvec3(0.05), std::nullopt,  dvec3(0.8),           dvec3(0.0), dvec3(0.0),
+            32.0,        Viewer::local, SpecularModel::phong, false,      FlatConvention::centroid,
+            false};
 }
 
 // Area-light sample counts when the file gives none: enough to read as a soft source, few enough

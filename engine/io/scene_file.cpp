@@ -5,7 +5,6 @@
 #include "io/model_scene.h"
 #include "io/scene_defaults.h"
 
-
 namespace glint {
 
 bool is_model_file(const std::filesystem::path& p) {

@@ -39,24 +39,24 @@ using json_io::Range;
 
 // Limits that keep a hostile or mistyped file from exhausting memory or producing values that
 // cannot mean anything. Each is far above what a sensible scene uses.
-constexpr int max_nesting = 64;                   // JSON depth (the format needs 4)
+constexpr int max_nesting = 64; // JSON depth (the format needs 4)
 constexpr size_t max_file_bytes = size_t(64) << 20;
-constexpr double max_coordinate = 1e6;            // positions, offsets, edge vectors, lengths
-constexpr double max_light_color = 1e6;           // light colours, intensities, ambient, ke
-constexpr double max_coefficient = 1e3;           // ka, kd, ks (GL allows any value >= 0)
-constexpr double max_exponent = 1e4;              // shininess, spot exponent
+constexpr double max_coordinate = 1e6;  // positions, offsets, edge vectors, lengths
+constexpr double max_light_color = 1e6; // light colours, intensities, ambient, ke
+constexpr double max_coefficient = 1e3; // ka, kd, ks (GL allows any value >= 0)
+constexpr double max_exponent = 1e4;    // shininess, spot exponent
 constexpr double max_attenuation = 1e6;
-constexpr double max_angle = 1e6;                 // rotate_deg (any angle, but finite)
+constexpr double max_angle = 1e6; // rotate_deg (any angle, but finite)
 constexpr int max_image_size = 16384;
-constexpr int max_segments = 65536;               // any single tessellation count
-constexpr int max_tessellation_level = 1024;      // an object's "tessellation" (sphere: 2048 x 1024)
+constexpr int max_segments = 65536;                     // any single tessellation count
+constexpr int max_tessellation_level = 1024;            // an object's "tessellation" (sphere: 2048 x 1024)
 constexpr uint64_t max_shape_faces = uint64_t(1) << 22; // ~4M faces per primitive
 constexpr uint64_t max_scene_faces = uint64_t(1) << 23; // ~8M faces in all
 constexpr size_t max_objects = 100000;
 constexpr size_t max_materials = 65536;
 constexpr size_t max_lights = 1024;
 constexpr int max_samples_per_light = 4096;
-constexpr uint64_t max_light_samples = 65536;     // point lights after expanding area lights
+constexpr uint64_t max_light_samples = 65536; // point lights after expanding area lights
 
 constexpr Range positive_length{0, max_coordinate, /*lo_open=*/true};
 
@@ -79,12 +79,12 @@ struct Context {
     SceneDefaults defaults;
     std::filesystem::path base_dir;
     std::map<std::string, uint32_t> material_index;
-    uint64_t faces = 0; // running total over all objects
-    bool file_has_camera = false;   // the scene file has a "camera" section
-    std::string camera_from;        // JSON path of the mesh object whose model camera is used
-    bool camera_chosen = false;     // ... because that object asked for it by name or index
-    bool camera_auto = false;       // the file's "camera" is "auto"
-    bool cli_camera_used = false;   // --camera INDEX|NAME went to the first placed model
+    uint64_t faces = 0;                        // running total over all objects
+    bool file_has_camera = false;              // the scene file has a "camera" section
+    std::string camera_from;                   // JSON path of the mesh object whose model camera is used
+    bool camera_chosen = false;                // ... because that object asked for it by name or index
+    bool camera_auto = false;                  // the file's "camera" is "auto"
+    bool cli_camera_used = false;              // --camera INDEX|NAME went to the first placed model
     std::map<std::string, LoadedModel> models; // by resolved path + camera choice
     std::set<std::string> warned;              // model files whose warnings were passed on
 };
@@ -133,15 +133,15 @@ void parse_camera(const Json& j, Camera& camera) {
     r.finish();
 
     if (camera.far_plane <= camera.near_plane) {
-        fail(r.path_of(r.has("far") ? "far" : "near"),
-             "camera.far must be > camera.near, got near " + format_number(camera.near_plane) +
-                 " and far " + format_number(camera.far_plane));
+        fail(r.path_of(r.has("far") ? "far" : "near"), "camera.far must be > camera.near, got near " +
+                                                           format_number(camera.near_plane) + " and far " +
+                                                           format_number(camera.far_plane));
     }
     dvec3 view = camera.target - camera.eye;
     if (glm::length(view) < 1e-9) {
         fail(r.path_of(r.has("target") ? "target" : "eye"),
-             "camera.eye and camera.target must differ, both are [" + format_number(camera.eye.x) +
-                 ", " + format_number(camera.eye.y) + ", " + format_number(camera.eye.z) + "]");
+             "camera.eye and camera.target must differ, both are [" + format_number(camera.eye.x) + ", " +
+                 format_number(camera.eye.y) + ", " + format_number(camera.eye.z) + "]");
     }
     double up_length = glm::length(camera.up);
     if (up_length < 1e-12) fail(r.path_of("up"), "must not be the zero vector");
@@ -172,8 +172,8 @@ void parse_render(const Json* j, RenderSettings& render, const SceneDefaults& de
     if (auto v = r.enumeration<Shading>("shading", shading_names)) {
         render.shading = *v;
     }
-    auto specular = r.enumeration<SpecularModel>(
-        "specular", {{"phong", SpecularModel::phong}, {"blinn", SpecularModel::blinn}});
+    auto specular =
+        r.enumeration<SpecularModel>("specular", {{"phong", SpecularModel::phong}, {"blinn", SpecularModel::blinn}});
     if (specular && !defaults.specular_forced) render.specular = *specular;
     if (auto v = r.enumeration<Viewer>("viewer", {{"local", Viewer::local}, {"infinite", Viewer::infinite}})) {
         render.viewer = *v;
@@ -221,8 +221,8 @@ void parse_materials(const Json* j, Scene& scene, Context& ctx) {
             fail("materials", "expected an object of named materials ({\"red\": {...}}), got " + describe(*j));
         }
         if (j->size() > max_materials) {
-            fail("materials", "at most " + std::to_string(max_materials) + " materials, got " +
-                                  std::to_string(j->size()));
+            fail("materials",
+                 "at most " + std::to_string(max_materials) + " materials, got " + std::to_string(j->size()));
         }
         for (const auto& item : j->items()) {
             std::string path = json_io::key_path("materials", item.key());
@@ -256,11 +256,16 @@ void count_faces(uint64_t faces, const std::string& path, Context& ctx) {
 Shape parse_shape(const Json& j, const std::string& path) {
     ObjectReader r(j, path, "a shape");
     enum class Type { sphere, icosphere, plane, cube, cylinder, torus, teapot, zigzag, disk };
-    Type type = json_io::read_enum<Type>(
-        r.require("type", "a shape needs a type"), r.path_of("type"),
-        {{"sphere", Type::sphere}, {"icosphere", Type::icosphere}, {"plane", Type::plane},
-         {"cube", Type::cube}, {"cylinder", Type::cylinder}, {"torus", Type::torus},
-         {"teapot", Type::teapot}, {"zigzag", Type::zigzag}, {"disk", Type::disk}});
+    Type type = json_io::read_enum<Type>(r.require("type", "a shape needs a type"), r.path_of("type"),
+                                         {{"sphere", Type::sphere},
+                                          {"icosphere", Type::icosphere},
+                                          {"plane", Type::plane},
+                                          {"cube", Type::cube},
+                                          {"cylinder", Type::cylinder},
+                                          {"torus", Type::torus},
+                                          {"teapot", Type::teapot},
+                                          {"zigzag", Type::zigzag},
+                                          {"disk", Type::disk}});
 
     Shape shape;
     switch (type) {
@@ -311,8 +316,8 @@ Shape parse_shape(const Json& j, const std::string& path) {
         if (s.minor_radius >= s.major_radius) {
             // A horn or spindle torus intersects itself; its normals are meaningless there.
             fail(r.path_of(r.has("minor_radius") ? "minor_radius" : "major_radius"),
-                 "minor_radius must be < major_radius, got minor " + format_number(s.minor_radius) +
-                     " and major " + format_number(s.major_radius));
+                 "minor_radius must be < major_radius, got minor " + format_number(s.minor_radius) + " and major " +
+                     format_number(s.major_radius));
         }
         shape = s;
         break;
@@ -366,7 +371,8 @@ std::filesystem::path resolve_model_path(const Json& j, const std::string& path,
         }
         if (scheme) {
             fail(path, "must be a file path relative to the scene's folder; URIs such as http: "
-                       "or file: are not allowed" + got);
+                       "or file: are not allowed" +
+                           got);
         }
     }
     if (text[0] == '/' || text[0] == '\\' || fs::path(text).is_absolute()) {
@@ -418,7 +424,8 @@ ModelOptions parse_model_camera(ObjectReader& r) {
 
 LoadedModel& load_mesh_model(const Json& j, const std::string& path, const ModelOptions& options, Context& ctx) {
     std::filesystem::path resolved = resolve_model_path(j, path, ctx.base_dir);
-    if (!ctx.options.model_loader) fail(path, "cannot load model files here: this reader was given no model loader (LoadOptions::model_loader)");
+    if (!ctx.options.model_loader)
+        fail(path, "cannot load model files here: this reader was given no model loader (LoadOptions::model_loader)");
     std::string key = resolved.generic_string() + "\n" + (options.camera_name ? "n" + *options.camera_name : "") +
                       (options.camera_index ? "i" + std::to_string(*options.camera_index) : "");
     auto it = ctx.models.find(key);
@@ -449,7 +456,8 @@ dmat4 parse_transform(ObjectReader& r) {
         }
         if (mat[0][3] != 0 || mat[1][3] != 0 || mat[2][3] != 0 || mat[3][3] != 1) {
             fail(path, "must be affine: its bottom row (elements 3, 7, 11, 15 in column-major order) "
-                       "must be 0, 0, 0, 1, got " + describe(*m));
+                       "must be 0, 0, 0, 1, got " +
+                           describe(*m));
         }
         if (std::fabs(glm::determinant(glm::dmat3(mat))) < 1e-12) {
             fail(path, "must be invertible (its 3x3 part is singular), got " + describe(*m));
@@ -467,9 +475,12 @@ dmat4 parse_transform(ObjectReader& r) {
     if (const Json* s = r.get("scale")) {
         std::string path = r.path_of("scale");
         dvec3 scale;
-        if (s->is_number()) scale = dvec3(json_io::read_number(*s, path, {-max_coordinate, max_coordinate}));
-        else if (s->is_array()) scale = json_io::read_vec3(*s, path, max_coordinate);
-        else fail(path, "expected a number or an array of 3 numbers, got " + describe(*s));
+        if (s->is_number())
+            scale = dvec3(json_io::read_number(*s, path, {-max_coordinate, max_coordinate}));
+        else if (s->is_array())
+            scale = json_io::read_vec3(*s, path, max_coordinate);
+        else
+            fail(path, "expected a number or an array of 3 numbers, got " + describe(*s));
         for (int i = 0; i < 3; ++i) {
             if (std::fabs(scale[i]) < 1e-9) {
                 fail(path, "must not be 0 (it would flatten the object), got " + describe(*s));
@@ -499,8 +510,7 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
         object.shape = retessellate(object.shape, *level);
     }
     if (shape) count_faces(shape_face_count(object.shape), r.path_of("shape"), ctx);
-    object.shading = r.enumeration<Shading>(
-        "shading", shading_names);
+    object.shading = r.enumeration<Shading>("shading", shading_names);
 
     ModelOptions model_options;
     // --camera INDEX|NAME takes the first placed model's camera, whatever the file says.
@@ -527,10 +537,9 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
             std::vector<std::string> names;
             for (const auto& [n, i] : ctx.material_index) names.push_back(n);
             std::string suggestion = json_io::closest_match(name, names);
-            fail(r.path_of("material"),
-                 "unknown material " + describe(*m) +
-                     (suggestion.empty() ? "" : "; did you mean " + suggestion + "?") +
-                     " (defined: " + list_names(ctx.material_index) + ")");
+            fail(r.path_of("material"), "unknown material " + describe(*m) +
+                                            (suggestion.empty() ? "" : "; did you mean " + suggestion + "?") +
+                                            " (defined: " + list_names(ctx.material_index) + ")");
         }
         material = it->second;
     }
@@ -541,8 +550,9 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
 
     auto add = [&](Object o) {
         if (scene.objects.size() >= max_objects) {
-            fail(path, "the scene has more than " + std::to_string(max_objects) + " objects in all (model "
-                       "files count each of their objects)");
+            fail(path, "the scene has more than " + std::to_string(max_objects) +
+                           " objects in all (model "
+                           "files count each of their objects)");
         }
         scene.objects.push_back(std::move(o));
     };
@@ -592,8 +602,9 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
     const glm::dmat3 linear(object.transform);
     for (Light light : model.lights) {
         if (scene.lights.size() >= max_lights) {
-            fail(mesh_path, "the scene has more than " + std::to_string(max_lights) + " lights in all (its model "
-                            "files' lights count)");
+            fail(mesh_path, "the scene has more than " + std::to_string(max_lights) +
+                                " lights in all (its model "
+                                "files' lights count)");
         }
         light.position = dvec3(object.transform * glm::dvec4(light.position, 1.0));
         light.direction = glm::normalize(linear * light.direction);
@@ -635,10 +646,14 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
 
 const char* light_type_name(LightType t) {
     switch (t) {
-    case LightType::directional: return "directional";
-    case LightType::point: return "point";
-    case LightType::spot: return "spot";
-    case LightType::area: return "area";
+    case LightType::directional:
+        return "directional";
+    case LightType::point:
+        return "point";
+    case LightType::spot:
+        return "spot";
+    case LightType::area:
+        return "area";
     }
     return "?";
 }
@@ -743,15 +758,15 @@ void split_samples(int n, const Light& light, int& nu, int& nv) {
 }
 
 void parse_area(ObjectReader& r, Light& light) {
-    light.area_shape = r.enumeration<AreaShape>("shape", {{"rect", AreaShape::rect},
-                                                          {"disk", AreaShape::disk},
-                                                          {"line", AreaShape::line}})
+    light.area_shape = r.enumeration<AreaShape>(
+                            "shape", {{"rect", AreaShape::rect}, {"disk", AreaShape::disk}, {"line", AreaShape::line}})
                            .value_or(AreaShape::rect);
-    light.center = json_io::read_vec3(r.require("center", "an area light needs a center"), r.path_of("center"),
-                                      max_coordinate);
+    light.center =
+        json_io::read_vec3(r.require("center", "an area light needs a center"), r.path_of("center"), max_coordinate);
     bool line = light.area_shape == AreaShape::line;
-    light.u = nonzero_vec3(r, "u", line ? "a line light needs u, the segment's full vector"
-                                        : "an area light needs u (rect: edge vector; disk: radius vector)");
+    light.u = nonzero_vec3(r, "u",
+                           line ? "a line light needs u, the segment's full vector"
+                                : "an area light needs u (rect: edge vector; disk: radius vector)");
     if (line) {
         r.forbid("v", "a line light has only u (the segment); v is for rect and disk lights");
     } else {
@@ -808,17 +823,18 @@ Light parse_light(const Json& j, size_t index) {
     const std::string path = index_path("lights", index);
     ObjectReader r(j, path, "a light");
     Light light;
-    light.type = json_io::read_enum<LightType>(
-        r.require("type", "a light needs a type"), r.path_of("type"),
-        {{"directional", LightType::directional}, {"point", LightType::point},
-         {"spot", LightType::spot}, {"area", LightType::area}});
+    light.type = json_io::read_enum<LightType>(r.require("type", "a light needs a type"), r.path_of("type"),
+                                               {{"directional", LightType::directional},
+                                                {"point", LightType::point},
+                                                {"spot", LightType::spot},
+                                                {"area", LightType::area}});
 
     for (const TypedField& field : typed_light_fields) {
         if (std::find(field.types.begin(), field.types.end(), light.type) != field.types.end()) continue;
         std::string owners;
         for (LightType t : field.types) owners += (owners.empty() ? "" : " and ") + std::string(light_type_name(t));
-        r.forbid(field.key, std::string("not a field of a ") + light_type_name(light.type) + " light (only " +
-                                owners + " lights have it)");
+        r.forbid(field.key, std::string("not a field of a ") + light_type_name(light.type) + " light (only " + owners +
+                                " lights have it)");
     }
 
     parse_light_colors(r, light);
@@ -887,8 +903,9 @@ Scene parse_document(const Json& doc, Context& ctx) {
             Light light = parse_light((*lights)[i], i);
             bool area = light.type == LightType::area;
             int override_count = scene.render.area_samples;
-            samples += !area ? 1 : override_count > 0 ? uint64_t(override_count)
-                                                      : uint64_t(light.samples_u) * uint64_t(light.samples_v);
+            samples += !area                ? 1
+                       : override_count > 0 ? uint64_t(override_count)
+                                            : uint64_t(light.samples_u) * uint64_t(light.samples_v);
             if (samples > max_light_samples) {
                 fail(index_path("lights", i), "the lights expand to " + std::to_string(samples) +
                                                   " point samples in all, at most " +
@@ -901,8 +918,9 @@ Scene parse_document(const Json& doc, Context& ctx) {
 
     const CameraRequest& request = ctx.options.camera;
     if (request.picks_model_camera() && !ctx.cli_camera_used)
-        fail("", "--camera " + (request.pick == CameraRequest::Pick::index ? std::to_string(request.index)
-                                                                           : "\"" + request.name + "\"") +
+        fail("", "--camera " +
+                     (request.pick == CameraRequest::Pick::index ? std::to_string(request.index)
+                                                                 : "\"" + request.name + "\"") +
                      ": the scene places no model file (a \"mesh\" object) to take a camera from");
     if (ctx.camera_auto || request.pick == CameraRequest::Pick::automatic || request.overrides()) {
         if (Status s = apply_camera_request(scene, request, ctx.camera_auto); !s) fail("", s.error().message);
@@ -918,8 +936,8 @@ Scene parse_document(const Json& doc, Context& ctx) {
 
 } // namespace
 
-Result<Scene> parse_scene(const std::string& text, const std::string& name,
-                          const std::filesystem::path& base_dir, const LoadOptions& options) {
+Result<Scene> parse_scene(const std::string& text, const std::string& name, const std::filesystem::path& base_dir,
+                          const LoadOptions& options) {
     Context ctx{options, scene_defaults(options.compat), base_dir, {}, 0, false, {}, false, false, false, {}, {}};
     try {
         Scene scene = parse_document(json_io::parse_json(text, max_nesting), ctx);

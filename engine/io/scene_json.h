@@ -42,7 +42,7 @@ struct LoadOptions {
 Result<Scene> load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
 // Same, from text; `name` stands for the file in messages and `base_dir` resolves model paths.
 // Unlike load_scene, parse_scene loads no model file unless options.model_loader is set.
-Result<Scene> parse_scene(const std::string& text, const std::string& name,
-                          const std::filesystem::path& base_dir, const LoadOptions& options = {});
+Result<Scene> parse_scene(const std::string& text, const std::string& name, const std::filesystem::path& base_dir,
+                          const LoadOptions& options = {});
 
 } // namespace glint

@@ -13,7 +13,8 @@ namespace glint {
 namespace {
 
 Status check_size(const std::string& name, uint64_t w, uint64_t h) {
-    if (w == 0 || h == 0 || w > uint64_t(max_texture_side) || h > uint64_t(max_texture_side) || w * h > max_texture_pixels)
+    if (w == 0 || h == 0 || w > uint64_t(max_texture_side) || h > uint64_t(max_texture_side) ||
+        w * h > max_texture_pixels)
         return input_error(name + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
                            "; a texture must be 1 to " + std::to_string(max_texture_side) + " per side and at most " +
                            std::to_string(max_texture_pixels) + " pixels");
@@ -34,7 +35,8 @@ Result<std::pair<int, int>> jpeg_size(const std::string& name, const std::vector
     // itself. SOF0..SOF15 except DHT (C4), JPG (C8) and DAC (CC) carry the frame size.
     size_t pos = 2;
     while (pos + 4 <= b.size()) {
-        if (b[pos] != 0xFF) return input_error(name + ": invalid JPEG file (no marker at byte " + std::to_string(pos) + ")");
+        if (b[pos] != 0xFF)
+            return input_error(name + ": invalid JPEG file (no marker at byte " + std::to_string(pos) + ")");
         const uint8_t marker = b[pos + 1];
         if (marker == 0xFF) { // fill byte
             ++pos;

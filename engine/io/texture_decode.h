@@ -12,7 +12,7 @@
 
 namespace glint {
 
-inline constexpr int max_texture_side = 8192;                  // per side
+inline constexpr int max_texture_side = 8192;                     // per side
 inline constexpr uint64_t max_texture_pixels = uint64_t(1) << 24; // per image (64 MiB as RGBA8)
 
 // Decodes `bytes` (a PNG or JPEG file) into RGBA8 (16-bit PNGs rounded to 8 bits). `name` is what

@@ -8,15 +8,24 @@ namespace glint {
 
 const char* diff_code_name(DiffCode code) {
     switch (code) {
-    case DiffCode::pass: return "PASS";
-    case DiffCode::warn: return "WARN";
-    case DiffCode::fail: return "FAIL";
-    case DiffCode::mismatch: return "MISMATCH";
-    case DiffCode::unreadable: return "UNREADABLE";
-    case DiffCode::usage: return "USAGE";
-    case DiffCode::bad_input: return "BAD-INPUT";
-    case DiffCode::runtime: return "ERROR";
-    case DiffCode::output: return "OUTPUT-ERROR";
+    case DiffCode::pass:
+        return "PASS";
+    case DiffCode::warn:
+        return "WARN";
+    case DiffCode::fail:
+        return "FAIL";
+    case DiffCode::mismatch:
+        return "MISMATCH";
+    case DiffCode::unreadable:
+        return "UNREADABLE";
+    case DiffCode::usage:
+        return "USAGE";
+    case DiffCode::bad_input:
+        return "BAD-INPUT";
+    case DiffCode::runtime:
+        return "ERROR";
+    case DiffCode::output:
+        return "OUTPUT-ERROR";
     }
     return "?";
 }
@@ -39,8 +48,8 @@ std::string check_tier(const char* name, const DiffTier& tier, uint64_t over, ui
     const uint64_t allowed = std::max(tier.allowed_pixels, by_percent);
     if (over > allowed) {
         const double share = compared ? 100.0 * double(over) / double(compared) : 0.0;
-        s << over << " pixel(s) (" << share << "%) over the --" << name << " threshold " << tier.threshold
-          << ", " << allowed << " allowed";
+        s << over << " pixel(s) (" << share << "%) over the --" << name << " threshold " << tier.threshold << ", "
+          << allowed << " allowed";
         return s.str();
     }
     return "";

@@ -100,8 +100,7 @@ void row_finite(const float* a, const float* b, const uint8_t* mask, int w, cons
 }
 
 // Exact path for a row that holds a NaN or Inf somewhere.
-void row_nonfinite(const float* a, const float* b, const uint8_t* mask, int w, int channels, float* pm,
-                   RowStats& s) {
+void row_nonfinite(const float* a, const float* b, const uint8_t* mask, int w, int channels, float* pm, RowStats& s) {
     for (int x = 0; x < w; ++x) {
         pm[x] = 0.0f;
         if (mask && mask[x]) continue;
@@ -198,7 +197,9 @@ Metrics compute_metrics(const ImageF& expected, const ImageF& actual, const Metr
     m.over_8_255 = n > 0 ? double(total[1]) / n : 0.0;
     m.over_counts.assign(total.begin() + 2, total.end());
 
-    auto psnr = [](double mse) { return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity(); };
+    auto psnr = [](double mse) {
+        return mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
+    };
     // Finds the first compared pixel in scan order whose channel-c difference equals max[c]: the
     // first row whose row max equals it, rescanned with the same float operations.
     auto locate = [&](int c, ChannelStats& cs) {
@@ -300,8 +301,8 @@ double compute_ssim(const ImageF& expected, const ImageF& actual, const std::vec
         }
     });
 
-    const int ow = w - 2 * r;      // output columns x in [r, w - r)
-    const int oh = h - 2 * r;      // output rows y in [r, h - r)
+    const int ow = w - 2 * r; // output columns x in [r, w - r)
+    const int oh = h - 2 * r; // output rows y in [r, h - r)
     constexpr int band = 32;
     const int bands = (oh + band - 1) / band;
     std::vector<double> row_sum(size_t(oh), 0.0);
@@ -310,7 +311,7 @@ double compute_ssim(const ImageF& expected, const ImageF& actual, const std::vec
 
     parallel_rows(bands, threads, [&](int bi) {
         const int o0 = bi * band, o1 = std::min(oh, o0 + band); // output rows (relative to r)
-        const int in_rows = (o1 - o0) + 2 * r;                   // input rows o0 .. o1 + 2r
+        const int in_rows = (o1 - o0) + 2 * r;                  // input rows o0 .. o1 + 2r
         std::vector<float> hb(size_t(5) * size_t(in_rows) * size_t(ow), 0.0f);
         auto hrow = [&](int q, int i) { return hb.data() + (size_t(q) * size_t(in_rows) + size_t(i)) * size_t(ow); };
         for (int i = 0; i < in_rows; ++i) {
@@ -353,7 +354,8 @@ double compute_ssim(const ImageF& expected, const ImageF& actual, const std::vec
                 if (mrow && mrow[x]) continue;
                 const float ux = mx[x], uy = my[x];
                 const float vx = sxx[x] - ux * ux, vy = syy[x] - uy * uy, cxy = sxy[x] - ux * uy;
-                const float s = ((2.0f * ux * uy + c1) * (2.0f * cxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2));
+                const float s =
+                    ((2.0f * ux * uy + c1) * (2.0f * cxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2));
                 sum += double(s);
                 ++count;
             }
@@ -382,7 +384,8 @@ std::vector<float> pixel_error(const ImageF& expected, const ImageF& actual, int
             bool mismatch = false;
             float worst = 0.0f;
             for (int c = 0; c < channels; ++c)
-                worst = std::max(worst, element_diff(expected.rgba[i * 4 + size_t(c)], actual.rgba[i * 4 + size_t(c)], mismatch));
+                worst = std::max(
+                    worst, element_diff(expected.rgba[i * 4 + size_t(c)], actual.rgba[i * 4 + size_t(c)], mismatch));
             e[i] = mismatch ? std::numeric_limits<float>::infinity() : worst;
         }
     });

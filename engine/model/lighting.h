@@ -14,8 +14,8 @@ namespace glint {
 inline constexpr double kMinLightDistance = 1e-4; // = GLINT_MIN_LIGHT_DISTANCE
 
 struct ShadeOptions {
-    bool blinn = false;    // (N.H)^n instead of (R.V)^n
-    bool specular = true;  // false drops the specular term (textbook Gouraud)
+    bool blinn = false;   // (N.H)^n instead of (R.V)^n
+    bool specular = true; // false drops the specular term (textbook Gouraud)
 };
 
 double model_pow(double x, double n);

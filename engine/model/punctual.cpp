@@ -83,9 +83,12 @@ std::vector<PunctualLight> punctual_lights(const std::vector<Light>& lights, int
 PunctualCounts count_kinds(const std::vector<PunctualLight>& lights) {
     PunctualCounts c;
     for (const PunctualLight& l : lights) {
-        if (l.kind == PunctualKind::directional) ++c.directional;
-        else if (l.kind == PunctualKind::point) ++c.point;
-        else ++c.spot;
+        if (l.kind == PunctualKind::directional)
+            ++c.directional;
+        else if (l.kind == PunctualKind::point)
+            ++c.point;
+        else
+            ++c.spot;
     }
     return c;
 }

@@ -20,9 +20,9 @@ struct PunctualLight {
     dvec3 attenuation{1, 0, 0};
     double range = 0;
     SpotForm spot_form = SpotForm::gl;
-    double cos_cutoff = -2;    // GL form; < -1.5 means no cone
+    double cos_cutoff = -2; // GL form; < -1.5 means no cone
     double exponent = 0;
-    double smooth_scale = 1;   // smooth form: t = clamp(cd*scale + offset, 0, 1), factor t^2
+    double smooth_scale = 1; // smooth form: t = clamp(cd*scale + offset, 0, 1), factor t^2
     double smooth_offset = 0;
 };
 

@@ -14,7 +14,8 @@ int wrap(int i, int size, TextureWrap mode) {
         int r = i % size;
         return r < 0 ? r + size : r;
     }
-    case TextureWrap::clamp_to_edge: return std::clamp(i, 0, size - 1);
+    case TextureWrap::clamp_to_edge:
+        return std::clamp(i, 0, size - 1);
     case TextureWrap::mirrored_repeat: {
         int m = i % (2 * size);
         if (m < 0) m += 2 * size;

@@ -43,7 +43,9 @@ SurfaceTexels surface_texels(const Scene& scene, const Material& m, dvec2 uv0, d
 Material textured(const Scene& scene, const Material& m, dvec2 uv0, dvec2 uv1, double* alpha = nullptr);
 
 // Whether a fragment of this material at this alpha is a hole (alpha mode MASK, under the cutoff).
-inline bool masked_out(const Material& m, double alpha) { return m.alpha_mode == AlphaMode::mask && alpha < m.alpha_cutoff; }
+inline bool masked_out(const Material& m, double alpha) {
+    return m.alpha_mode == AlphaMode::mask && alpha < m.alpha_cutoff;
+}
 
 // How a surface's back face is treated: culled (a hole), lit with the flipped normal, or lit as
 // the front (the scene's rule when the material does not say).

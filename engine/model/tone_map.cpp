@@ -23,7 +23,8 @@ dvec3 tone_map_khr_pbr_neutral(dvec3 color) {
 dvec3 tone_map_aces(dvec3 color) {
     // Rows here (C++ reads them as written), the GLSL file's columns.
     const dvec3 to_ap1[3] = {{0.59719, 0.35458, 0.04823}, {0.07600, 0.90834, 0.01566}, {0.02840, 0.13383, 0.83777}};
-    const dvec3 to_srgb[3] = {{1.60475, -0.53108, -0.07367}, {-0.10208, 1.10813, -0.00605}, {-0.00327, -0.07276, 1.07602}};
+    const dvec3 to_srgb[3] = {
+        {1.60475, -0.53108, -0.07367}, {-0.10208, 1.10813, -0.00605}, {-0.00327, -0.07276, 1.07602}};
     dvec3 v(glm::dot(to_ap1[0], color), glm::dot(to_ap1[1], color), glm::dot(to_ap1[2], color));
     dvec3 a = v * (v + 0.0245786) - 0.000090537;
     dvec3 b = v * (0.983729 * v + 0.4329510) + 0.238081;
@@ -34,9 +35,12 @@ dvec3 tone_map_aces(dvec3 color) {
 
 dvec3 tone_map(dvec3 color, ToneMap op) {
     switch (op) {
-    case ToneMap::khr_pbr_neutral: return tone_map_khr_pbr_neutral(color);
-    case ToneMap::aces: return tone_map_aces(color);
-    case ToneMap::none: break;
+    case ToneMap::khr_pbr_neutral:
+        return tone_map_khr_pbr_neutral(color);
+    case ToneMap::aces:
+        return tone_map_aces(color);
+    case ToneMap::none:
+        break;
     }
     return color;
 }

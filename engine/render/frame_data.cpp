@@ -56,7 +56,7 @@ gpu::GlintSurface pack_surface(const Material& m) {
     };
     rows(m.base_color_texture, &g.base_u, &g.base_v);
     rows(m.emissive_texture, &g.emissive_u, &g.emissive_v);
-    const float sides = !m.double_sided ? gpu::GLINT_SIDES_SCENE
+    const float sides = !m.double_sided   ? gpu::GLINT_SIDES_SCENE
                         : *m.double_sided ? gpu::GLINT_SIDES_TWO_SIDED
                                           : gpu::GLINT_SIDES_CULL;
     g.flags = gpu::vec4(float(m.alpha), m.alpha_mode == AlphaMode::mask ? float(m.alpha_cutoff) : -1.0f, sides, 0.0f);
@@ -93,8 +93,7 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
     FrameData d;
     std::vector<PunctualLight> lights = punctual_lights(scene.lights, scene.render.area_samples);
     const PunctualCounts counts = count_kinds(lights);
-    if (counts.directional > kMaxDirectionalLights || counts.point > kMaxPointLights ||
-        counts.spot > kMaxSpotLights)
+    if (counts.directional > kMaxDirectionalLights || counts.point > kMaxPointLights || counts.spot > kMaxSpotLights)
         return input_error(scene.source.string() + ": lights: too many lights (at most " +
                            std::to_string(kMaxDirectionalLights) + " directional, " + std::to_string(kMaxPointLights) +
                            " point lights and area samples, " + std::to_string(kMaxSpotLights) + " spot)");
@@ -117,7 +116,8 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
         sides[int(back_face(scene.render, m))] = true;
     }
     const int kinds = int(sides[0]) + int(sides[1]) + int(sides[2]);
-    if (kinds > 1) d.forms.surface = true;
+    if (kinds > 1)
+        d.forms.surface = true;
     else if (kinds == 1) {
         d.forms.cull_back = sides[int(BackFace::culled)];
         d.forms.all_two_sided = sides[int(BackFace::flipped)];
@@ -191,7 +191,8 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
                     for (int j = 0; j < 3; ++j) d.flat_indices.push_back(base + c[(r + j) % 3]);
                 }
                 for (uint32_t i = 0; i < n; ++i)
-                    vertex(w.face_indices[first + i], w.face_normals[f], tint, w.face_materials[f], w.face_centroids[f], lit[i] != 0);
+                    vertex(w.face_indices[first + i], w.face_normals[f], tint, w.face_materials[f], w.face_centroids[f],
+                           lit[i] != 0);
             }
         }
     }

@@ -28,11 +28,11 @@ struct FrameData {
     std::vector<PunctualLight> punctual;        // directional, point, spot (see punctual.h)
     std::vector<gpu::GlintLight> lights;        // the same, packed
     std::vector<gpu::GlintMaterial> materials;
-    std::vector<gpu::GlintSurface> surfaces;    // one per material (forms.surface: read by the shaders)
-    std::vector<gpu::VertexUv> uvs;             // parallel to vertices; empty without forms.surface
-    std::vector<gpu::VertexUv> flat_uvs;        // parallel to flat_vertices; empty without forms.surface
+    std::vector<gpu::GlintSurface> surfaces; // one per material (forms.surface: read by the shaders)
+    std::vector<gpu::VertexUv> uvs;          // parallel to vertices; empty without forms.surface
+    std::vector<gpu::VertexUv> flat_uvs;     // parallel to flat_vertices; empty without forms.surface
     gpu::GlintFrame frame{};
-    SceneForms forms;                           // light counts and forms, vertex tints
+    SceneForms forms; // light counts and forms, vertex tints
     uint32_t triangle_count = 0;
 
     bool draws(Shading s) const {

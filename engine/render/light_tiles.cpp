@@ -50,7 +50,7 @@ bool zero_outside_cone(const PunctualLight& l, double* cos_outer) {
         if (l.cos_cutoff < -1.5) return false; // cutoff 180
         c = l.cos_cutoff;                      // factor 0 for cd < c
     }
-    if (!(c > 0.0) || c > 1.0) return false;   // a cone of 90 degrees or more: no test
+    if (!(c > 0.0) || c > 1.0) return false; // a cone of 90 degrees or more: no test
     *cos_outer = c;
     return true;
 }
@@ -259,9 +259,8 @@ LightTilePlan plan_light_tiles(const WorldMesh& w, const std::vector<PunctualLig
         open.swap(next);
     }
     done.insert(done.end(), open.begin(), open.end());
-    std::sort(done.begin(), done.end(), [](const Run& a, const Run& b) {
-        return a.y0 != b.y0 ? a.y0 < b.y0 : a.x0 < b.x0;
-    });
+    std::sort(done.begin(), done.end(),
+              [](const Run& a, const Run& b) { return a.y0 != b.y0 ? a.y0 < b.y0 : a.x0 < b.x0; });
     for (const Run& r : done) {
         LightRect rect;
         rect.x = r.x0 * T;

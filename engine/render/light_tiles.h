@@ -29,8 +29,8 @@
 namespace glint {
 
 struct LightTileOptions {
-    int tile = 32;        // tile side in pixels
-    double cutoff = 0.0;  // total bounded contribution a tile may drop, linear colour (E / 255)
+    int tile = 32;       // tile side in pixels
+    double cutoff = 0.0; // total bounded contribution a tile may drop, linear colour (E / 255)
     // Per world triangle, 1 for the triangles to plan for (the Phong objects'); null: all.
     const std::vector<uint8_t>* triangles = nullptr;
 };

@@ -35,9 +35,7 @@ namespace glint {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
@@ -205,7 +203,8 @@ struct Renderer::Impl {
         li.pushConstantRangeCount = 1;
         li.pPushConstantRanges = &pc;
         VK_CHECK(vkCreatePipelineLayout(ctx->device, &li, nullptr, &layout));
-        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1}};
+        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
+                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1}};
         VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         pi.maxSets = 1;
         pi.poolSizeCount = 2;
@@ -251,8 +250,8 @@ struct Renderer::Impl {
         if (msaa4)
             targets.msaa_color = vk::create_image(*ctx, format, extent, samples, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
                                                   VK_IMAGE_ASPECT_COLOR_BIT);
-        targets.depth = vk::create_image(*ctx, kDepthFormat, extent, samples, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                         VK_IMAGE_ASPECT_DEPTH_BIT);
+        targets.depth = vk::create_image(*ctx, kDepthFormat, extent, samples,
+                                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
         uint32_t bpp = format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4;
         targets.layout = vk::readback_layout(*ctx, extent.width, extent.height, bpp);
         targets.readback = vk::create_buffer(*ctx, targets.layout.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
@@ -276,8 +275,8 @@ struct Renderer::Impl {
         WorldMesh world = build_world(scene);
         auto data = build_frame_data(scene, world);
         if (!data) return data.error();
-        auto tile_plan = plan_tiles(scene, *data, t != Target::rgba8, device_memory_limits(ctx->physical, ctx->memory),
-                                    max_tile);
+        auto tile_plan =
+            plan_tiles(scene, *data, t != Target::rgba8, device_memory_limits(ctx->physical, ctx->memory), max_tile);
         if (!tile_plan) return tile_plan.error();
         FrameData& fd = *data;
 
@@ -285,11 +284,14 @@ struct Renderer::Impl {
         // or when every tile needs every light, one set and one full-image draw.
         const size_t light_count = fd.lights.size();
         const VkDeviceSize light_size = sizeof(gpu::GlintLight);
-        bool lights_in_uniform = std::max<VkDeviceSize>(light_count, 1) * light_size <= ctx->info.max_uniform_buffer_range;
+        bool lights_in_uniform =
+            std::max<VkDeviceSize>(light_count, 1) * light_size <= ctx->info.max_uniform_buffer_range;
         LightTilePlan plan;
-        if (fd.draws(Shading::phong) && (r.light_culling || r.light_cutoff > 0) && lights_in_uniform && light_count > 0) {
+        if (fd.draws(Shading::phong) && (r.light_culling || r.light_cutoff > 0) && lights_in_uniform &&
+            light_count > 0) {
             LightTileOptions tiles{kLightTile, r.light_cutoff / 255.0, &fd.phong_triangles};
-            plan = plan_light_tiles(world, fd.punctual, scene.materials, view_projection(scene), r.width, r.height, tiles);
+            plan =
+                plan_light_tiles(world, fd.punctual, scene.materials, view_projection(scene), r.width, r.height, tiles);
         }
         // Splitting pays in frame time but costs a pipeline (and its JIT) per distinct light set:
         // without a cutoff, split only when it saves a real share of the light evaluations.
@@ -334,7 +336,8 @@ struct Renderer::Impl {
             for (uint32_t k = 0; k < plan.rects.size(); ++k) {
                 uint32_t first = uint32_t(all_indices.size());
                 for (uint32_t tri : plan.rects[k].triangles)
-                    all_indices.insert(all_indices.end(), &world.triangles[3 * size_t(tri)], &world.triangles[3 * size_t(tri)] + 3);
+                    all_indices.insert(all_indices.end(), &world.triangles[3 * size_t(tri)],
+                                       &world.triangles[3 * size_t(tri)] + 3);
                 uint32_t n = uint32_t(all_indices.size()) - first;
                 if (n > 0) ranges.push_back({Shading::phong, first, n, k});
             }
@@ -350,7 +353,8 @@ struct Renderer::Impl {
                 tris.clear();
                 for (uint32_t i = range.first; i < range.first + range.count; i += 3) {
                     const uint32_t v = all_indices[i];
-                    tris.push_back({range.shading == Shading::flat ? fd.flat_vertices[v].material : fd.vertices[v].material, i});
+                    tris.push_back(
+                        {range.shading == Shading::flat ? fd.flat_vertices[v].material : fd.vertices[v].material, i});
                 }
                 std::stable_sort(tris.begin(), tris.end(), [](auto a, auto b) { return a.first < b.first; });
                 std::vector<uint32_t> sorted;
@@ -358,7 +362,8 @@ struct Renderer::Impl {
                 for (size_t k = 0; k < tris.size(); ++k) {
                     const auto [material, i] = tris[k];
                     if (k == 0 || material != tris[k - 1].first)
-                        by_material.push_back({range.shading, range.first + uint32_t(sorted.size()), 0, range.rect, material});
+                        by_material.push_back(
+                            {range.shading, range.first + uint32_t(sorted.size()), 0, range.rect, material});
                     sorted.insert(sorted.end(), all_indices.begin() + i, all_indices.begin() + i + 3);
                     by_material.back().count += 3;
                 }
@@ -414,7 +419,8 @@ struct Renderer::Impl {
         VkDeviceSize set_stride = (set_range + align - 1) / align * align;
         std::vector<gpu::GlintLight> set_lights(size_t(set_stride / light_size) * plan.sets.size());
         for (size_t k = 0; k < packed_sets.size() && lights_in_uniform; ++k)
-            std::copy(packed_sets[k].begin(), packed_sets[k].end(), set_lights.begin() + k * size_t(set_stride / light_size));
+            std::copy(packed_sets[k].begin(), packed_sets[k].end(),
+                      set_lights.begin() + k * size_t(set_stride / light_size));
         light_sets = vk::create_buffer_with(*ctx, set_lights.data(), set_lights.size() * light_size,
                                             VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
         materials = vk::create_buffer_with(*ctx, fd.materials.data(), fd.materials.size() * sizeof(gpu::GlintMaterial),
@@ -423,7 +429,8 @@ struct Renderer::Impl {
                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
         uvs.reset();
         flat_uvs.reset();
-        if (!fd.uvs.empty()) uvs = vk::create_buffer_with(*ctx, fd.uvs.data(), fd.uvs.size() * sizeof(gpu::VertexUv), vb);
+        if (!fd.uvs.empty())
+            uvs = vk::create_buffer_with(*ctx, fd.uvs.data(), fd.uvs.size() * sizeof(gpu::VertexUv), vb);
         if (!fd.flat_uvs.empty())
             flat_uvs = vk::create_buffer_with(*ctx, fd.flat_uvs.data(), fd.flat_uvs.size() * sizeof(gpu::VertexUv), vb);
         textures->upload(*ctx, scene);
@@ -485,8 +492,9 @@ struct Renderer::Impl {
             d.textures = textures->set_for(scene.textures.empty() ? UINT32_MAX : range.material);
             draws.push_back(d);
         }
-        if (draws.empty()) key = make_variant_key(r, r.shading, fd.forms, t != Target::rgba8, lights_in_uniform,
-                                                     t == Target::rgba32f_hdr);
+        if (draws.empty())
+            key = make_variant_key(r, r.shading, fd.forms, t != Target::rgba8, lights_in_uniform,
+                                   t == Target::rgba32f_hdr);
         tiles = *tile_plan;
         image_extent = {uint32_t(r.width), uint32_t(r.height)};
         ensure_targets({std::min(image_extent.width, tiles.tile), std::min(image_extent.height, tiles.tile)},
@@ -495,9 +503,10 @@ struct Renderer::Impl {
         frame = fd.frame;
         // The shaders write alpha 1, so a transparent clear leaves alpha 0 where nothing was drawn
         // (fractions at MSAA edges, with colour premultiplied by them).
-        background = r.transparent_background
-                         ? VkClearColorValue{{0.0f, 0.0f, 0.0f, 0.0f}}
-                         : VkClearColorValue{{float(r.background.x), float(r.background.y), float(r.background.z), 1.0f}};
+        background =
+            r.transparent_background
+                ? VkClearColorValue{{0.0f, 0.0f, 0.0f, 0.0f}}
+                : VkClearColorValue{{float(r.background.x), float(r.background.y), float(r.background.z), 1.0f}};
         target = t;
         prepared = true;
         stats = {};
@@ -520,10 +529,12 @@ struct Renderer::Impl {
     void record(VkCommandBuffer cmd, VkOffset2D origin) {
         const VkImageLayout color_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         const VkPipelineStageFlags2 color_stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-        const VkAccessFlags2 color_access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
+        const VkAccessFlags2 color_access =
+            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
         image_barrier(cmd, targets.color.image, VK_IMAGE_ASPECT_COLOR_BIT, color_layout, color_stage, color_access);
         if (targets.msaa4)
-            image_barrier(cmd, targets.msaa_color.image, VK_IMAGE_ASPECT_COLOR_BIT, color_layout, color_stage, color_access);
+            image_barrier(cmd, targets.msaa_color.image, VK_IMAGE_ASPECT_COLOR_BIT, color_layout, color_stage,
+                          color_access);
         image_barrier(cmd, targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
@@ -556,7 +567,8 @@ struct Renderer::Impl {
         ri.pDepthAttachment = &depth;
         vkCmdBeginRendering(cmd, &ri);
 
-        VkViewport vp{-float(origin.x), -float(origin.y), float(image_extent.width), float(image_extent.height), 0.0f, 1.0f};
+        VkViewport vp{
+            -float(origin.x), -float(origin.y), float(image_extent.width), float(image_extent.height), 0.0f, 1.0f};
         vkCmdSetViewport(cmd, 0, 1, &vp);
         if (!draws.empty()) {
             vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -578,8 +590,10 @@ struct Renderer::Impl {
             }
             // The draw's scissor (image coordinates) within this tile, in the tile's coordinates.
             const int32_t x0 = std::max(d.scissor.offset.x, origin.x), y0 = std::max(d.scissor.offset.y, origin.y);
-            const int32_t x1 = std::min<int32_t>(d.scissor.offset.x + int32_t(d.scissor.extent.width), origin.x + int32_t(targets.extent.width));
-            const int32_t y1 = std::min<int32_t>(d.scissor.offset.y + int32_t(d.scissor.extent.height), origin.y + int32_t(targets.extent.height));
+            const int32_t x1 = std::min<int32_t>(d.scissor.offset.x + int32_t(d.scissor.extent.width),
+                                                 origin.x + int32_t(targets.extent.width));
+            const int32_t y1 = std::min<int32_t>(d.scissor.offset.y + int32_t(d.scissor.extent.height),
+                                                 origin.y + int32_t(targets.extent.height));
             if (x1 <= x0 || y1 <= y0) continue;
             const VkRect2D scissor{{x0 - origin.x, y0 - origin.y}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 1, &d.light_offset);
@@ -609,7 +623,8 @@ struct Renderer::Impl {
                     vk::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) { record(cmd, origin); });
                     vk::read_rect(*ctx, targets.readback, targets.layout, image_extent.width - uint32_t(origin.x),
                                   image_extent.height - uint32_t(origin.y),
-                                  static_cast<uint8_t*>(out) + size_t(origin.y) * pitch + size_t(origin.x) * bpp, pitch);
+                                  static_cast<uint8_t*>(out) + size_t(origin.y) * pitch + size_t(origin.x) * bpp,
+                                  pitch);
                 }
         }
         stats.draw_ms = ms_since(t0);
@@ -689,7 +704,9 @@ Result<ImageF> Renderer::render_hdr(const Scene& scene) {
 }
 
 const FrameStats& Renderer::stats() const { return impl_->stats; }
-StartupStats Renderer::startup() const { return {impl_->ctx->instance_ms, impl_->ctx->enumerate_ms, impl_->ctx->device_ms}; }
+StartupStats Renderer::startup() const {
+    return {impl_->ctx->instance_ms, impl_->ctx->enumerate_ms, impl_->ctx->device_ms};
+}
 const DeviceInfo& Renderer::device() const { return impl_->ctx->info; }
 uint32_t Renderer::validation_messages() const { return impl_->ctx->validation_messages.load(); }
 size_t Renderer::pipeline_count() const { return impl_->pipelines.size(); }

@@ -19,7 +19,8 @@ FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool fl
     f.depth = target_pixels * 4 * samples;
     f.readback = target_pixels * bpp;
     f.image = pixels * bpp;
-    const uint64_t vertex_bytes = data.vertices.size() * sizeof(gpu::Vertex) + data.flat_vertices.size() * sizeof(gpu::FlatVertex);
+    const uint64_t vertex_bytes =
+        data.vertices.size() * sizeof(gpu::Vertex) + data.flat_vertices.size() * sizeof(gpu::FlatVertex);
     const uint64_t index_bytes =
         (data.flat_indices.size() + data.gouraud_indices.size() + data.phong_indices.size()) * sizeof(uint32_t);
     f.meshes = vertex_bytes + index_bytes;
@@ -68,17 +69,20 @@ DeviceMemoryLimits device_memory_limits(VkPhysicalDevice physical, const VkPhysi
 
 std::string format_bytes(uint64_t bytes) {
     char buf[32];
-    if (bytes >= (uint64_t(1) << 30)) std::snprintf(buf, sizeof buf, "%.1f GiB", double(bytes) / double(uint64_t(1) << 30));
-    else if (bytes >= (uint64_t(1) << 20)) std::snprintf(buf, sizeof buf, "%.0f MiB", double(bytes) / double(1 << 20));
-    else std::snprintf(buf, sizeof buf, "%.0f KiB", double(bytes) / 1024.0);
+    if (bytes >= (uint64_t(1) << 30))
+        std::snprintf(buf, sizeof buf, "%.1f GiB", double(bytes) / double(uint64_t(1) << 30));
+    else if (bytes >= (uint64_t(1) << 20))
+        std::snprintf(buf, sizeof buf, "%.0f MiB", double(bytes) / double(1 << 20));
+    else
+        std::snprintf(buf, sizeof buf, "%.0f KiB", double(bytes) / 1024.0);
     return buf;
 }
 
 Status check_frame_budget(const Scene& scene, const FrameFootprint& f, const DeviceMemoryLimits& device) {
     const RenderSettings& r = scene.render;
     const std::string source = scene.source.empty() ? std::string("the scene") : scene.source.string();
-    const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height) +
-                             (r.msaa == 4 ? " with msaa 4" : "");
+    const std::string size =
+        std::to_string(r.width) + "x" + std::to_string(r.height) + (r.msaa == 4 ? " with msaa 4" : "");
     if (const uint64_t single = device.single_allocation(); single > 0) {
         const std::pair<uint64_t, const char*> parts[] = {{f.msaa_color, "multisampled colour target"},
                                                           {f.color, "colour target"},
@@ -121,9 +125,7 @@ Status check_frame_budget(const Scene& scene, const FrameFootprint& f, const Dev
 Result<TilePlan> plan_tiles(const Scene& scene, const FrameData& data, bool float_target,
                             const DeviceMemoryLimits& device, uint32_t max_tile) {
     const uint32_t w = uint32_t(std::max(scene.render.width, 1)), h = uint32_t(std::max(scene.render.height, 1));
-    const auto plan = [&](uint32_t tile) {
-        return TilePlan{tile, (w + tile - 1) / tile, (h + tile - 1) / tile};
-    };
+    const auto plan = [&](uint32_t tile) { return TilePlan{tile, (w + tile - 1) / tile, (h + tile - 1) / tile}; };
     uint32_t cap = max_tile > 0 ? std::max<uint32_t>(max_tile / 64 * 64, 64) : 0;
     if (cap == 0 || cap >= std::max(w, h)) {
         Status whole = check_frame_budget(scene, estimate_frame(scene, data, float_target), device);

@@ -43,15 +43,15 @@ inline constexpr uint64_t max_image_bytes = uint64_t(2) << 30;
 inline constexpr uint64_t max_light_evaluations = uint64_t(1) << 38;
 
 struct FrameFootprint {
-    uint64_t color = 0;      // resolved (or single-sample) colour target
-    uint64_t msaa_color = 0; // the multisampled colour target (msaa 4)
-    uint64_t depth = 0;      // D32, with the colour's sample count
-    uint64_t readback = 0;   // host-visible copy of the colour target
-    uint64_t image = 0;      // the whole image in host memory (not device memory)
-    uint64_t meshes = 0;     // vertex and index buffers
+    uint64_t color = 0;          // resolved (or single-sample) colour target
+    uint64_t msaa_color = 0;     // the multisampled colour target (msaa 4)
+    uint64_t depth = 0;          // D32, with the colour's sample count
+    uint64_t readback = 0;       // host-visible copy of the colour target
+    uint64_t image = 0;          // the whole image in host memory (not device memory)
+    uint64_t meshes = 0;         // vertex and index buffers
     uint64_t largest_buffer = 0; // the larger of the vertex and the index buffer
-    uint64_t other = 0;      // lights, materials, surfaces, texture coordinates
-    uint64_t textures = 0;   // texture images with their mip levels (at most 4/3 of level 0)
+    uint64_t other = 0;          // lights, materials, surfaces, texture coordinates
+    uint64_t textures = 0;       // texture images with their mip levels (at most 4/3 of level 0)
     uint64_t largest_texture = 0;
     uint64_t light_evaluations = 0;
 
@@ -63,8 +63,8 @@ FrameFootprint estimate_frame(const Scene& scene, const FrameData& data, bool fl
 
 // What the device can give: 0 where unknown (then only the fixed limits apply).
 struct DeviceMemoryLimits {
-    uint64_t largest_heap = 0;   // the largest DEVICE_LOCAL heap
-    uint64_t max_allocation = 0; // VkPhysicalDeviceMaintenance3Properties::maxMemoryAllocationSize
+    uint64_t largest_heap = 0;          // the largest DEVICE_LOCAL heap
+    uint64_t max_allocation = 0;        // VkPhysicalDeviceMaintenance3Properties::maxMemoryAllocationSize
     uint64_t single_allocation() const; // the smaller of the two that are known
 };
 DeviceMemoryLimits device_memory_limits(VkPhysicalDevice physical, const VkPhysicalDeviceMemoryProperties& memory);

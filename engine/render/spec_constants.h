@@ -30,8 +30,8 @@ struct SpecValues {
     uint32_t smooth_mask = 0;
     uint32_t tinted = 1;
     uint32_t surface = 0;
-    uint32_t tone_map = 0;        // GLINT_TONE_MAP_*
-    float exposure_scale = 1.0f;  // 2^EV
+    uint32_t tone_map = 0;       // GLINT_TONE_MAP_*
+    float exposure_scale = 1.0f; // 2^EV
     uint32_t hdr = 0;
 };
 

@@ -38,7 +38,8 @@ std::vector<MipLevel> build_mips(const TextureImage& image) {
                     double sum = 0;
                     for (int j = 0; j < 2; ++j)
                         for (int i = 0; i < 2; ++i) {
-                            const uint8_t v = src.rgba[(size_t(ys[j]) * size_t(src.width) + size_t(xs[i])) * 4 + size_t(c)];
+                            const uint8_t v =
+                                src.rgba[(size_t(ys[j]) * size_t(src.width) + size_t(xs[i])) * 4 + size_t(c)];
                             sum += image.srgb && c < 3 ? decode[v] : v / 255.0;
                         }
                     const double mean = sum / 4.0;

@@ -15,9 +15,12 @@ VkFilter filter(TextureFilter f) { return f == TextureFilter::nearest ? VK_FILTE
 
 VkSamplerAddressMode address(TextureWrap w) {
     switch (w) {
-    case TextureWrap::repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    case TextureWrap::clamp_to_edge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    case TextureWrap::mirrored_repeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    case TextureWrap::repeat:
+        return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    case TextureWrap::clamp_to_edge:
+        return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case TextureWrap::mirrored_repeat:
+        return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
     }
     return VK_SAMPLER_ADDRESS_MODE_REPEAT;
 }
@@ -26,8 +29,8 @@ VkSampler create_sampler(VkDevice device, const Sampler& s) {
     VkSamplerCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     ci.magFilter = filter(s.mag);
     ci.minFilter = filter(s.min);
-    ci.mipmapMode = s.mipmaps && s.mip == TextureFilter::linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR
-                                                                 : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    ci.mipmapMode =
+        s.mipmaps && s.mip == TextureFilter::linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
     ci.addressModeU = address(s.wrap_s);
     ci.addressModeV = address(s.wrap_t);
     ci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
@@ -60,8 +63,9 @@ void upload_levels(vk::Context& ctx, const std::vector<std::pair<const vk::Image
         VK_CHECK(vkFlushMappedMemoryRanges(ctx.device, 1, &range));
     }
     vk::submit_and_wait(ctx, [&](VkCommandBuffer cmd) {
-        auto barrier = [&](VkImage image, uint32_t levels, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src,
-                           VkAccessFlags2 src_access, VkPipelineStageFlags2 dst, VkAccessFlags2 dst_access) {
+        auto barrier = [&](VkImage image, uint32_t levels, VkImageLayout from, VkImageLayout to,
+                           VkPipelineStageFlags2 src, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst,
+                           VkAccessFlags2 dst_access) {
             VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
             b.srcStageMask = src;
             b.srcAccessMask = src_access;
@@ -87,7 +91,8 @@ void upload_levels(vk::Context& ctx, const std::vector<std::pair<const vk::Image
                 copy.bufferOffset = offset;
                 copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, k, 0, 1};
                 copy.imageExtent = {uint32_t(levels[k].width), uint32_t(levels[k].height), 1};
-                vkCmdCopyBufferToImage(cmd, staging.buffer, image->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+                vkCmdCopyBufferToImage(cmd, staging.buffer, image->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                                       &copy);
                 offset += levels[k].rgba.size();
             }
             barrier(image->image, n, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
@@ -151,7 +156,8 @@ TextureSet::TextureSet(vk::Context& ctx) : device_(ctx.device) {
     VK_CHECK(vkCreateDescriptorSetLayout(device_, &si, nullptr, &layout_));
 
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    white_ = vk::create_image(ctx, VK_FORMAT_R8G8B8A8_UNORM, {1, 1}, VK_SAMPLE_COUNT_1_BIT, usage, VK_IMAGE_ASPECT_COLOR_BIT);
+    white_ = vk::create_image(ctx, VK_FORMAT_R8G8B8A8_UNORM, {1, 1}, VK_SAMPLE_COUNT_1_BIT, usage,
+                              VK_IMAGE_ASPECT_COLOR_BIT);
     std::vector<MipLevel> white{{1, 1, {255, 255, 255, 255}}};
     upload_levels(ctx, {{&white_, white}});
     white_sampler_ = create_sampler(device_, Sampler{});
@@ -208,7 +214,8 @@ void TextureSet::upload(vk::Context& ctx, const Scene& scene) {
     for (size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& m = scene.materials[i];
         if (m.base_color_texture || m.emissive_texture)
-            material_sets_[i] = allocate_set(device_, pool_, layout_, info(m.base_color_texture), info(m.emissive_texture));
+            material_sets_[i] =
+                allocate_set(device_, pool_, layout_, info(m.base_color_texture), info(m.emissive_texture));
     }
 }
 

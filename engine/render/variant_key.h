@@ -62,12 +62,12 @@ struct VariantKey {
     uint32_t smooth_mask = 0;
 
     uint64_t bits() const {
-        return uint64_t(shading) | uint64_t(blinn) << 2 | uint64_t(infinite_viewer) << 3 |
-               uint64_t(two_sided) << 4 | uint64_t(specular) << 5 | uint64_t(clamp_vertex) << 6 |
-               uint64_t(float_target) << 7 | uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 | uint64_t(tinted) << 10 |
-               uint64_t(lights_in_uniform) << 11 | uint64_t(hdr) << 12 | uint64_t(tone_map) << 13 |
-               uint64_t(surface) << 15 | uint64_t(counts.directional & 0xfff) << 16 |
-               uint64_t(counts.point & 0xffff) << 28 | uint64_t(counts.spot & 0xfff) << 44 | uint64_t(cull_back) << 56;
+        return uint64_t(shading) | uint64_t(blinn) << 2 | uint64_t(infinite_viewer) << 3 | uint64_t(two_sided) << 4 |
+               uint64_t(specular) << 5 | uint64_t(clamp_vertex) << 6 | uint64_t(float_target) << 7 |
+               uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 | uint64_t(tinted) << 10 | uint64_t(lights_in_uniform) << 11 |
+               uint64_t(hdr) << 12 | uint64_t(tone_map) << 13 | uint64_t(surface) << 15 |
+               uint64_t(counts.directional & 0xfff) << 16 | uint64_t(counts.point & 0xffff) << 28 |
+               uint64_t(counts.spot & 0xfff) << 44 | uint64_t(cull_back) << 56;
     }
     uint64_t forms() const { return uint64_t(range_mask) | uint64_t(smooth_mask) << 32; }
     bool operator==(const VariantKey& o) const {
@@ -100,8 +100,8 @@ struct SceneForms {
 // lights_in_uniform: the renderer decides, from the light count and the device's uniform limit.
 // `shading`: the mode of the objects drawn (the scene's, or an object's own). hdr: a float target
 // that keeps values outside [0,1] (ignored for the 8-bit target).
-inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, const SceneForms& forms,
-                                   bool float_target, bool lights_in_uniform, bool hdr = false) {
+inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, const SceneForms& forms, bool float_target,
+                                   bool lights_in_uniform, bool hdr = false) {
     VariantKey k;
     k.shading = shading;
     k.blinn = r.specular == SpecularModel::blinn;

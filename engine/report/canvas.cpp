@@ -75,8 +75,10 @@ int text(Image8& image, int x, int y, const std::string& s, Rgb colour, int scal
             std::memcpy(&xs[v], buffer.data() + (q * 4 + v) * 16, 4);
             std::memcpy(&ys[v], buffer.data() + (q * 4 + v) * 16 + 4, 4);
         }
-        int qx0 = int(std::lround(*std::min_element(xs, xs + 4))), qx1 = int(std::lround(*std::max_element(xs, xs + 4)));
-        int qy0 = int(std::lround(*std::min_element(ys, ys + 4))), qy1 = int(std::lround(*std::max_element(ys, ys + 4)));
+        int qx0 = int(std::lround(*std::min_element(xs, xs + 4))),
+            qx1 = int(std::lround(*std::max_element(xs, xs + 4)));
+        int qy0 = int(std::lround(*std::min_element(ys, ys + 4))),
+            qy1 = int(std::lround(*std::max_element(ys, ys + 4)));
         fill_rect(image, x + qx0 * scale, y + qy0 * scale, x + qx1 * scale, y + qy1 * scale, colour);
     }
     return text_width(s, scale);

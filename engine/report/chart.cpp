@@ -14,7 +14,7 @@ namespace {
 // Okabe & Ito (2008), "Color Universal Design": distinguishable with the common colour-vision
 // deficiencies.
 const canvas::Rgb kPalette[] = {{230, 159, 0}, {86, 180, 233}, {0, 158, 115}, {204, 121, 167},
-                                {213, 94, 0}, {0, 114, 178}, {240, 228, 66}};
+                                {213, 94, 0},  {0, 114, 178},  {240, 228, 66}};
 
 std::string hex(canvas::Rgb c) {
     char b[8];
@@ -25,11 +25,16 @@ std::string hex(canvas::Rgb c) {
 std::string escape(const std::string& s) {
     std::string o;
     for (char c : s) {
-        if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '&') o += "&amp;";
-        else if (c == '"') o += "&quot;";
-        else o += c;
+        if (c == '<')
+            o += "&lt;";
+        else if (c == '>')
+            o += "&gt;";
+        else if (c == '&')
+            o += "&amp;";
+        else if (c == '"')
+            o += "&quot;";
+        else
+            o += c;
     }
     return o;
 }
@@ -37,8 +42,10 @@ std::string escape(const std::string& s) {
 std::string tick_text(double v) {
     char b[32];
     if (std::abs(v) < 1e-12) v = 0; // a tick computed as -0 or 1e-17
-    if (v != 0 && (std::abs(v) < 0.01 || std::abs(v) >= 10000)) std::snprintf(b, sizeof b, "%.0e", v);
-    else std::snprintf(b, sizeof b, "%g", v);
+    if (v != 0 && (std::abs(v) < 0.01 || std::abs(v) >= 10000))
+        std::snprintf(b, sizeof b, "%.0e", v);
+    else
+        std::snprintf(b, sizeof b, "%g", v);
     return b;
 }
 
@@ -109,16 +116,19 @@ std::string chart_svg(const Chart& c) {
     s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
       << " " << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
     s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    s << "<text x=\"" << W / 2 << "\" y=\"28\" text-anchor=\"middle\" font-size=\"16\">" << escape(c.title) << "</text>\n";
+    s << "<text x=\"" << W / 2 << "\" y=\"28\" text-anchor=\"middle\" font-size=\"16\">" << escape(c.title)
+      << "</text>\n";
     double px0 = l.left, px1 = W - l.right, py0 = l.top, py1 = H - l.bottom;
     for (double t : l.ticks(true)) {
         double x = l.px(t);
-        s << "<line x1=\"" << x << "\" y1=\"" << py0 << "\" x2=\"" << x << "\" y2=\"" << py1 << "\" stroke=\"#e4e4e4\"/>\n";
+        s << "<line x1=\"" << x << "\" y1=\"" << py0 << "\" x2=\"" << x << "\" y2=\"" << py1
+          << "\" stroke=\"#e4e4e4\"/>\n";
         s << "<text x=\"" << x << "\" y=\"" << py1 + 16 << "\" text-anchor=\"middle\">" << tick_text(t) << "</text>\n";
     }
     for (double t : l.ticks(false)) {
         double y = l.py(t);
-        s << "<line x1=\"" << px0 << "\" y1=\"" << y << "\" x2=\"" << px1 << "\" y2=\"" << y << "\" stroke=\"#e4e4e4\"/>\n";
+        s << "<line x1=\"" << px0 << "\" y1=\"" << y << "\" x2=\"" << px1 << "\" y2=\"" << y
+          << "\" stroke=\"#e4e4e4\"/>\n";
         s << "<text x=\"" << px0 - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">" << tick_text(t) << "</text>\n";
     }
     s << "<rect x=\"" << px0 << "\" y=\"" << py0 << "\" width=\"" << px1 - px0 << "\" height=\"" << py1 - py0
@@ -144,8 +154,8 @@ std::string chart_svg(const Chart& c) {
     for (const ChartPoint& p : c.points) {
         std::string col = hex(kPalette[p.series % 7]);
         double r = p.highlight ? 6 : c.join_series ? 2 : 4;
-        s << "<circle cx=\"" << l.px(p.x) << "\" cy=\"" << l.py(p.y) << "\" r=\"" << r << "\" fill=\""
-          << col << "\"" << (p.highlight ? " stroke=\"#222\" stroke-width=\"1.5\"" : "") << "><title>" << escape(p.label)
+        s << "<circle cx=\"" << l.px(p.x) << "\" cy=\"" << l.py(p.y) << "\" r=\"" << r << "\" fill=\"" << col << "\""
+          << (p.highlight ? " stroke=\"#222\" stroke-width=\"1.5\"" : "") << "><title>" << escape(p.label)
           << "</title></circle>\n";
         if (!p.label.empty())
             s << "<text x=\"" << l.px(p.x) + 7 << "\" y=\"" << l.py(p.y) - 5 << "\" font-size=\"9\" fill=\"#333\">"

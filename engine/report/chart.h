@@ -23,7 +23,7 @@ struct Chart {
     std::vector<std::string> series; // legend names; colours from the Okabe-Ito palette
     std::vector<ChartPoint> points;
     std::string highlight_name = "Pareto front"; // legend entry for the highlight line; empty: none
-    bool join_series = false; // join each series' points in x order, small dots
+    bool join_series = false;                    // join each series' points in x order, small dots
     int width = 900, height = 600;
 };
 

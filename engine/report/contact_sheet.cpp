@@ -12,7 +12,7 @@ namespace {
 constexpr int kMargin = 12;
 constexpr int kLineHeight = 12; // stb_easy_font glyphs are ~7 px tall at scale 1, plus leading
 constexpr int kMaxLines = 3;
-constexpr int kCharWidth = 6;   // average advance at scale 1; used for wrapping only
+constexpr int kCharWidth = 6; // average advance at scale 1; used for wrapping only
 
 std::vector<std::string> wrap(const std::string& text, int width_px) {
     int per_line = std::max(8, width_px / kCharWidth);

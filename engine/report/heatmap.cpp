@@ -37,7 +37,8 @@ std::array<uint8_t, 3> viridis(float t) {
     const float u = f - float(i);
     std::array<uint8_t, 3> c{};
     for (int k = 0; k < 3; ++k)
-        c[size_t(k)] = uint8_t(std::lround(float(viridis9[i][k]) + u * (float(viridis9[i + 1][k]) - float(viridis9[i][k]))));
+        c[size_t(k)] =
+            uint8_t(std::lround(float(viridis9[i][k]) + u * (float(viridis9[i + 1][k]) - float(viridis9[i][k]))));
     return c;
 }
 
@@ -57,8 +58,8 @@ Image8 error_heatmap(const std::vector<float>& error, int width, int height, flo
             const size_t i = size_t(y) * size_t(width) + size_t(x);
             const float e = error[i];
             std::array<uint8_t, 3> c = (mask && (*mask)[i]) ? heatmap_excluded
-                                       : std::isinf(e)       ? heatmap_nonfinite
-                                                             : viridis(e * inv);
+                                       : std::isinf(e)      ? heatmap_nonfinite
+                                                            : viridis(e * inv);
             uint8_t* p = out.at(x, y);
             p[0] = c[0];
             p[1] = c[1];

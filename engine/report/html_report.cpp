@@ -11,7 +11,6 @@
 #include <map>
 #include <sstream>
 
-
 namespace glint {
 
 namespace {
@@ -21,12 +20,23 @@ std::string escape(const std::string& s) {
     out.reserve(s.size());
     for (char c : s) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&#39;"; break;
-        default: out += c;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&#39;";
+            break;
+        default:
+            out += c;
         }
     }
     return out;
@@ -43,15 +53,24 @@ std::string num(double v, int precision = 6) {
 // Worst first; the order of a CI log: what needs looking at on top.
 int severity(DiffCode c) {
     switch (c) {
-    case DiffCode::runtime: return 6;
-    case DiffCode::unreadable: return 5;
-    case DiffCode::mismatch: return 4;
-    case DiffCode::fail: return 3;
-    case DiffCode::output: return 3;
-    case DiffCode::usage: return 3;
-    case DiffCode::bad_input: return 3;
-    case DiffCode::warn: return 2;
-    case DiffCode::pass: return 1;
+    case DiffCode::runtime:
+        return 6;
+    case DiffCode::unreadable:
+        return 5;
+    case DiffCode::mismatch:
+        return 4;
+    case DiffCode::fail:
+        return 3;
+    case DiffCode::output:
+        return 3;
+    case DiffCode::usage:
+        return 3;
+    case DiffCode::bad_input:
+        return 3;
+    case DiffCode::warn:
+        return 2;
+    case DiffCode::pass:
+        return 1;
     }
     return 0;
 }
@@ -95,8 +114,8 @@ void metrics_table(std::ostringstream& s, const Metrics& m) {
       << "%, over 8/255: " << num(100.0 * m.over_8_255, 4) << "%</li><li>compared pixels " << m.compared_pixels
       << " of " << uint64_t(m.width) * uint64_t(m.height) << "</li>";
     if (m.nonfinite_pixels)
-        s << "<li class=\"bad\">" << m.nonfinite_pixels << " NaN/Inf mismatch(es), first at (" << m.nonfinite_x
-          << ", " << m.nonfinite_y << ")</li>";
+        s << "<li class=\"bad\">" << m.nonfinite_pixels << " NaN/Inf mismatch(es), first at (" << m.nonfinite_x << ", "
+          << m.nonfinite_y << ")</li>";
     s << "</ul>\n";
 }
 
@@ -251,7 +270,8 @@ std::string html_report(std::vector<ReportEntry> entries, const std::string& tit
     std::vector<std::string> statuses; // in page order
     for (const ReportEntry& e : entries) {
         ++counts[e.code];
-        if (std::find(statuses.begin(), statuses.end(), status_of(e)) == statuses.end()) statuses.push_back(status_of(e));
+        if (std::find(statuses.begin(), statuses.end(), status_of(e)) == statuses.end())
+            statuses.push_back(status_of(e));
     }
 
     std::ostringstream s;
@@ -270,33 +290,40 @@ std::string html_report(std::vector<ReportEntry> entries, const std::string& tit
     s << "<table class=\"summary\">\n";
     for (size_t i = 0; i < entries.size(); ++i)
         s << "<tr class=\"row " << css_class(entries[i].code) << "\" data-name=\"" << escape(entries[i].name)
-          << "\" data-status=\"" << escape(status_of(entries[i])) << "\"><td><img class=\"thumb\" alt=\"\" data-for=\"cmp-" << i
-          << "\"></td><td><span class=\"badge\">" << escape(status_of(entries[i])) << "</span></td><td><a href=\"#cmp-" << i
-          << "\">" << escape(entries[i].name) << "</a></td><td>" << (entries[i].timing.empty() ? "" : "<span class=\"t\">" +
-          escape(entries[i].timing) + "</span>") << "</td></tr>\n";
+          << "\" data-status=\"" << escape(status_of(entries[i]))
+          << "\"><td><img class=\"thumb\" alt=\"\" data-for=\"cmp-" << i << "\"></td><td><span class=\"badge\">"
+          << escape(status_of(entries[i])) << "</span></td><td><a href=\"#cmp-" << i << "\">" << escape(entries[i].name)
+          << "</a></td><td>"
+          << (entries[i].timing.empty() ? "" : "<span class=\"t\">" + escape(entries[i].timing) + "</span>")
+          << "</td></tr>\n";
     s << "</table>\n";
 
     for (size_t i = 0; i < entries.size(); ++i) {
         const ReportEntry& e = entries[i];
         s << "<section class=\"comparison " << css_class(e.code) << "\" id=\"cmp-" << i << "\" data-name=\""
-          << escape(e.name) << "\" data-verdict=\"" << diff_code_name(e.code) << "\" data-status=\"" << escape(status_of(e))
-          << "\">\n<h2><span class=\"badge\">" << escape(status_of(e)) << "</span> " << escape(e.name) << "</h2>\n<p class=\"paths\">expected "
-          << escape(e.expected_path) << " &middot; actual " << escape(e.actual_path) << "</p>\n";
+          << escape(e.name) << "\" data-verdict=\"" << diff_code_name(e.code) << "\" data-status=\""
+          << escape(status_of(e)) << "\">\n<h2><span class=\"badge\">" << escape(status_of(e)) << "</span> "
+          << escape(e.name) << "</h2>\n<p class=\"paths\">expected " << escape(e.expected_path) << " &middot; actual "
+          << escape(e.actual_path) << "</p>\n";
         if (!e.reason.empty()) s << "<p class=\"reason\">" << escape(e.reason) << "</p>\n";
         for (const std::string& fact : e.facts) s << "<p class=\"facts-extra\">" << escape(fact) << "</p>\n";
-        if (!e.timing.empty()) s << "<p class=\"facts-extra\">time <span class=\"t\">" << escape(e.timing) << "</span></p>\n";
+        if (!e.timing.empty())
+            s << "<p class=\"facts-extra\">time <span class=\"t\">" << escape(e.timing) << "</span></p>\n";
         if (e.metrics) metrics_table(s, *e.metrics);
         if (!e.expected_png.empty() && !e.actual_png.empty()) {
             // Small images are shown enlarged (whole multiples, pixelated) so a few pixels can be seen.
             const int zoom = e.width > 0 && e.width < 256 ? (256 + e.width - 1) / e.width : 1;
-            const std::string size = "width=\"" + std::to_string(e.width * zoom) + "\" height=\"" +
-                                     std::to_string(e.height * zoom) + "\"";
+            const std::string size =
+                "width=\"" + std::to_string(e.width * zoom) + "\" height=\"" + std::to_string(e.height * zoom) + "\"";
             const std::string expected = data_uri(e.expected_png), actual = data_uri(e.actual_png);
-            s << "<div class=\"images\">\n<figure><figcaption>expected</figcaption><img class=\"expected\" alt=\"expected\" "
-              << size << " src=\"" << expected << "\"></figure>\n<figure><figcaption>actual</figcaption><img class=\"actual\" "
+            s << "<div class=\"images\">\n<figure><figcaption>expected</figcaption><img class=\"expected\" "
+                 "alt=\"expected\" "
+              << size << " src=\"" << expected
+              << "\"></figure>\n<figure><figcaption>actual</figcaption><img class=\"actual\" "
               << "alt=\"actual\" " << size << " src=\"" << actual << "\"></figure>\n";
             if (!e.diff_png.empty()) {
-                s << "<figure><figcaption>diff (max over channels of |expected - actual|)</figcaption><img class=\"diff\" "
+                s << "<figure><figcaption>diff (max over channels of |expected - actual|)</figcaption><img "
+                     "class=\"diff\" "
                   << "alt=\"diff\" " << size << " src=\"" << data_uri(e.diff_png) << "\">";
                 // The scale bar at 1:1 under the (possibly enlarged) map, as wide as the map is shown.
                 Result<std::vector<uint8_t>> legend = png_bytes(with_scale_bar(Image8(e.width * zoom, 0), e.scale_max));
@@ -307,8 +334,8 @@ std::string html_report(std::vector<ReportEntry> entries, const std::string& tit
               << "<div class=\"slider-view\"><img class=\"under\" alt=\"expected\" " << size << " src=\"" << expected
               << "\"><img class=\"over\" alt=\"actual\" " << size << " src=\"" << actual
               << "\" style=\"clip-path: inset(0 50% 0 0)\"></div>\n"
-              << "<input type=\"range\" class=\"slider\" min=\"0\" max=\"100\" value=\"50\" style=\"width:" << e.width * zoom
-              << "px; max-width:100%\" aria-label=\"share of actual shown\">"
+              << "<input type=\"range\" class=\"slider\" min=\"0\" max=\"100\" value=\"50\" style=\"width:"
+              << e.width * zoom << "px; max-width:100%\" aria-label=\"share of actual shown\">"
               << "</figure>\n</div>\n";
         } else if (!e.actual_png.empty() || !e.expected_png.empty()) {
             // One side only (no golden yet, or sizes that differ): show what there is, as is.

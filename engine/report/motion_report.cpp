@@ -51,10 +51,11 @@ std::string motion_csv(const MotionStudy& study) {
     for (size_t i = 0; i < study.configs.size(); ++i)
         for (const StabilityFrame& f : study.meters[i].frames())
             s << motion_config_name(study.configs[i]) << "," << shading_name(study.configs[i].shading) << ","
-              << study.configs[i].tessellation << "," << f.frame << "," << num(f.peak) << "," << num(f.truth_peak) << ","
-              << num(f.flicker) << "," << num(f.x) << "," << num(f.y) << "," << num(f.truth_x) << "," << num(f.truth_y)
-              << "," << num(f.position_error) << "," << num(f.step_error) << "," << num(f.edge_offset) << ","
-              << num(f.edge_crawl) << "," << num(f.flash) << "," << num(f.flash_area) << "," << num(f.mean_error) << "\n";
+              << study.configs[i].tessellation << "," << f.frame << "," << num(f.peak) << "," << num(f.truth_peak)
+              << "," << num(f.flicker) << "," << num(f.x) << "," << num(f.y) << "," << num(f.truth_x) << ","
+              << num(f.truth_y) << "," << num(f.position_error) << "," << num(f.step_error) << "," << num(f.edge_offset)
+              << "," << num(f.edge_crawl) << "," << num(f.flash) << "," << num(f.flash_area) << "," << num(f.mean_error)
+              << "\n";
     return s.str();
 }
 
@@ -70,15 +71,16 @@ std::string motion_json(const MotionStudy& study, const std::string& description
         StabilitySummary m = study.meters[i].summary();
         s << "    {\"name\": \"" << motion_config_name(study.configs[i]) << "\", \"shading\": \""
           << shading_name(study.configs[i].shading) << "\", \"level\": " << study.configs[i].tessellation
-          << ", \"summary\": {\"flicker_rms_255\": " << num(m.flicker_rms) << ", \"flicker_max_255\": " << num(m.flicker_max)
-          << ", \"peak_swing_255\": " << num(m.peak_swing) << ", \"position_rms_px\": " << num(m.position_rms) << ", \"position_max_px\": " << num(m.position_max)
+          << ", \"summary\": {\"flicker_rms_255\": " << num(m.flicker_rms)
+          << ", \"flicker_max_255\": " << num(m.flicker_max) << ", \"peak_swing_255\": " << num(m.peak_swing)
+          << ", \"position_rms_px\": " << num(m.position_rms) << ", \"position_max_px\": " << num(m.position_max)
           << ", \"step_rms_px\": " << num(m.step_rms) << ", \"step_max_px\": " << num(m.step_max)
-          << ", \"edge_offset_mean_px\": " << num(m.edge_offset_mean) << ", \"edge_offset_max_px\": "
-          << num(m.edge_offset_max) << ", \"crawl_rms_px\": " << num(m.crawl_rms) << ", \"crawl_max_px\": "
-          << num(m.crawl_max) << ", \"flash_rms_255\": " << num(m.flash_rms) << ", \"flash_max_255\": "
-          << num(m.flash_max) << ", \"flash_area_pct\": " << num(m.flash_area) << ", \"mean_error_255\": " << num(m.mean_error) << ", \"highlight_frames\": "
-          << m.highlight_frames << ", \"edge_frames\": " << m.edge_frames << "}}"
-          << (i + 1 < study.configs.size() ? "," : "") << "\n";
+          << ", \"edge_offset_mean_px\": " << num(m.edge_offset_mean)
+          << ", \"edge_offset_max_px\": " << num(m.edge_offset_max) << ", \"crawl_rms_px\": " << num(m.crawl_rms)
+          << ", \"crawl_max_px\": " << num(m.crawl_max) << ", \"flash_rms_255\": " << num(m.flash_rms)
+          << ", \"flash_max_255\": " << num(m.flash_max) << ", \"flash_area_pct\": " << num(m.flash_area)
+          << ", \"mean_error_255\": " << num(m.mean_error) << ", \"highlight_frames\": " << m.highlight_frames
+          << ", \"edge_frames\": " << m.edge_frames << "}}" << (i + 1 < study.configs.size() ? "," : "") << "\n";
     }
     s << "  ]\n}\n";
     return s.str();

@@ -65,12 +65,14 @@ dvec2 r2(int n) {
 // A point of the unit square [0,1]^2 placed on the light's surface.
 dvec3 place(const Light& light, dvec2 s) {
     switch (light.area_shape) {
-    case AreaShape::rect: return light.center + (s.x - 0.5) * light.u + (s.y - 0.5) * light.v;
+    case AreaShape::rect:
+        return light.center + (s.x - 0.5) * light.u + (s.y - 0.5) * light.v;
     case AreaShape::disk: {
         const dvec2 d = concentric(2 * s.x - 1, 2 * s.y - 1);
         return light.center + d.x * light.u + d.y * light.v;
     }
-    case AreaShape::line: return light.center + (s.x - 0.5) * light.u;
+    case AreaShape::line:
+        return light.center + (s.x - 0.5) * light.u;
     }
     return light.center;
 }
@@ -110,14 +112,15 @@ std::vector<dvec3> area_light_samples(const Light& light, int override_count) {
         return samples;
     }
     if (light.area_shape == AreaShape::line) {
-        for (int i = 0; i < count; ++i) samples.push_back(place(light, {axis_offset(i, count, light.pattern) + 0.5, 0.5}));
+        for (int i = 0; i < count; ++i)
+            samples.push_back(place(light, {axis_offset(i, count, light.pattern) + 0.5, 0.5}));
         return samples;
     }
     const GridSize g = grid_size(light, override_count);
     for (int j = 0; j < g.nv; ++j)
         for (int i = 0; i < g.nu; ++i)
-            samples.push_back(place(light, {axis_offset(i, g.nu, light.pattern) + 0.5,
-                                            axis_offset(j, g.nv, light.pattern) + 0.5}));
+            samples.push_back(
+                place(light, {axis_offset(i, g.nu, light.pattern) + 0.5, axis_offset(j, g.nv, light.pattern) + 0.5}));
     return samples;
 }
 

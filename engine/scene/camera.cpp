@@ -38,7 +38,8 @@ Ray pixel_ray(const Camera& c, int width, int height, double x, double y) {
     double ndc_y = 1.0 - 2.0 * y / height;
     if (c.projection == Projection::orthographic) {
         // Starts on the near plane, as the rasterizer's clip volume does.
-        dvec3 o = c.eye + right * (ndc_x * ortho_half_width(c, aspect)) + up * (ndc_y * c.ymag) + forward * c.near_plane;
+        dvec3 o =
+            c.eye + right * (ndc_x * ortho_half_width(c, aspect)) + up * (ndc_y * c.ymag) + forward * c.near_plane;
         return {o, forward};
     }
     double t = std::tan(c.fov_y_deg * std::numbers::pi / 360.0);

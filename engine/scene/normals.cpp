@@ -47,8 +47,8 @@ struct PositionKeyHash {
 // For every position: the faces that use it (each face once, in face order), where positions
 // that are exactly equal count as one.
 struct Welded {
-    std::vector<uint32_t> group;         // per vertex
-    std::vector<uint32_t> offsets{0};    // per group: faces[offsets[g] .. offsets[g+1])
+    std::vector<uint32_t> group;      // per vertex
+    std::vector<uint32_t> offsets{0}; // per group: faces[offsets[g] .. offsets[g+1])
     std::vector<uint32_t> faces;
 };
 
@@ -233,8 +233,10 @@ Mesh with_normals(const Mesh& mesh, NormalMode mode, double crease_deg) {
     case NormalMode::automatic:
         if (!mesh.positions.empty() && mesh.normals.size() == mesh.positions.size()) return repaired(mesh);
         return averaged(mesh, crease_deg);
-    case NormalMode::average: return averaged(mesh, crease_deg);
-    case NormalMode::face: return faceted(mesh);
+    case NormalMode::average:
+        return averaged(mesh, crease_deg);
+    case NormalMode::face:
+        return faceted(mesh);
     }
     return averaged(mesh, crease_deg);
 }

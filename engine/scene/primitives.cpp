@@ -23,10 +23,14 @@ dvec2 unit_circle(int k, int n) {
     k = ((k % n) + n) % n;
     if ((4 * k) % n == 0) {
         switch (4 * k / n) {
-        case 0: return {1, 0};
-        case 1: return {0, 1};
-        case 2: return {-1, 0};
-        default: return {0, -1};
+        case 0:
+            return {1, 0};
+        case 1:
+            return {0, 1};
+        case 2:
+            return {-1, 0};
+        default:
+            return {0, -1};
         }
     }
     const double a = 2 * glm::pi<double>() * k / n;
@@ -131,8 +135,7 @@ Mesh make_plane(const PlaneShape& s) {
     // +Z then +X: cross(+Z, +X) = +Y, so the quad is counter-clockwise seen from +Y.
     const auto at = [&](int i, int k) { return uint32_t(k * (n + 1) + i); };
     for (int k = 0; k < n; ++k)
-        for (int i = 0; i < n; ++i)
-            mesh.add_face({at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k)});
+        for (int i = 0; i < n; ++i) mesh.add_face({at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k)});
     return mesh;
 }
 
@@ -224,8 +227,7 @@ Mesh make_torus(const TorusShape& s) {
     // At phi = theta = 0: +theta is +Y, +phi is +Z, cross(+Y, +Z) = +X, outward.
     const auto at = [&](int i, int j) { return uint32_t(i * (rings + 1) + j); };
     for (int i = 0; i < segments; ++i)
-        for (int j = 0; j < rings; ++j)
-            mesh.add_face({at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+        for (int j = 0; j < rings; ++j) mesh.add_face({at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
     return mesh;
 }
 
@@ -252,8 +254,7 @@ Mesh make_zigzag(const ZigzagShape& s) {
         mesh.positions.push_back({p.x, s.depth / 2, p.y});
     }
     // +X then +Y: cross(+X, +Y) = +Z, counter-clockwise seen from +Z.
-    for (uint32_t c = 0; c + 1 < profile.size(); ++c)
-        mesh.add_face({2 * c, 2 * c + 2, 2 * c + 3, 2 * c + 1});
+    for (uint32_t c = 0; c + 1 < profile.size(); ++c) mesh.add_face({2 * c, 2 * c + 2, 2 * c + 3, 2 * c + 1});
     return mesh;
 }
 
@@ -268,8 +269,7 @@ Mesh make_disk(const DiskShape& s) {
         add_vertex(mesh, {s.radius * p.x, 0, s.radius * p.y}, {0, 1, 0});
     }
     // Increasing phi is clockwise seen from +Y, so each triangle goes centre, j+1, j.
-    for (int j = 0; j < segments; ++j)
-        mesh.add_face({0, uint32_t(1 + (j + 1) % segments), uint32_t(1 + j)});
+    for (int j = 0; j < segments; ++j) mesh.add_face({0, uint32_t(1 + (j + 1) % segments), uint32_t(1 + j)});
     return mesh;
 }
 

@@ -44,16 +44,20 @@ Status check_camera(const Camera& c) {
     if (glm::length(glm::cross(glm::normalize(c.target - c.eye), glm::normalize(c.up))) < 1e-9)
         return bad("camera.up", "must not be parallel to the view direction, got " + vec(c.up));
     if (c.projection == Projection::orthographic) {
-        if (!(c.ymag > 0) || !std::isfinite(c.ymag)) return bad("camera.ymag", "must be finite and > 0, got " + num(c.ymag));
+        if (!(c.ymag > 0) || !std::isfinite(c.ymag))
+            return bad("camera.ymag", "must be finite and > 0, got " + num(c.ymag));
         if (!(c.xmag >= 0) || !std::isfinite(c.xmag))
             return bad("camera.xmag", "must be finite and >= 0 (0: ymag x the image's aspect), got " + num(c.xmag));
         if (!(c.near_plane >= 0) || !std::isfinite(c.near_plane))
             return bad("camera.near", "must be >= 0 for an orthographic camera, got " + num(c.near_plane));
     } else if (c.projection == Projection::perspective) {
-        if (!(c.fov_y_deg > 0 && c.fov_y_deg < 180)) return bad("camera.fov_y_deg", "must be in (0, 180), got " + num(c.fov_y_deg));
-        if (!(c.near_plane > 0) || !std::isfinite(c.near_plane)) return bad("camera.near", "must be > 0, got " + num(c.near_plane));
+        if (!(c.fov_y_deg > 0 && c.fov_y_deg < 180))
+            return bad("camera.fov_y_deg", "must be in (0, 180), got " + num(c.fov_y_deg));
+        if (!(c.near_plane > 0) || !std::isfinite(c.near_plane))
+            return bad("camera.near", "must be > 0, got " + num(c.near_plane));
     } else {
-        return bad("camera.projection", "must be perspective or orthographic, got " + std::to_string(int(c.projection)));
+        return bad("camera.projection",
+                   "must be perspective or orthographic, got " + std::to_string(int(c.projection)));
     }
     if (!(c.far_plane > c.near_plane) || !std::isfinite(c.far_plane))
         return bad("camera.far", "must be > camera.near (" + num(c.near_plane) + "), got " + num(c.far_plane));
@@ -64,7 +68,8 @@ Status check_render(const RenderSettings& r) {
     if (r.width < 1 || r.width > max_image_size || r.height < 1 || r.height > max_image_size)
         return bad("image", "width and height must be in [1, " + std::to_string(max_image_size) + "], got " +
                                 std::to_string(r.width) + "x" + std::to_string(r.height));
-    if (!non_negative(r.background)) return bad("image.background", "must be finite and >= 0, got " + vec(r.background));
+    if (!non_negative(r.background))
+        return bad("image.background", "must be finite and >= 0, got " + vec(r.background));
     if (r.msaa != 1 && r.msaa != 4) return bad("render.msaa", "must be 1 or 4, got " + std::to_string(r.msaa));
     if (r.area_samples < 0 || r.area_samples > max_samples_per_light)
         return bad("render.area_samples", "must be in [0, " + std::to_string(max_samples_per_light) + "], got " +
@@ -126,8 +131,8 @@ Status check_mesh(const MeshShape& s, const std::string& p) {
                 return bad(p + name + "[" + std::to_string(i) + "]", "must be finite");
     }
     if (m.face_offsets.empty() || m.face_offsets.front() != 0 || m.face_offsets.back() != m.face_indices.size())
-        return bad(p + ".face_offsets", "must start at 0 and end at face_indices.size() (" +
-                                            std::to_string(m.face_indices.size()) + ")");
+        return bad(p + ".face_offsets",
+                   "must start at 0 and end at face_indices.size() (" + std::to_string(m.face_indices.size()) + ")");
     for (size_t f = 0; f + 1 < m.face_offsets.size(); ++f)
         if (m.face_offsets[f + 1] < m.face_offsets[f] + 3)
             return bad(p + ".faces[" + std::to_string(f) + "]", "a face needs at least 3 vertices");
@@ -147,8 +152,8 @@ Status check_shape(const Shape& shape, const std::string& p) {
     };
     auto count = [&](int v, int lo, int hi, const char* name) -> Status {
         if (v < lo || v > hi)
-            return bad(p + "." + name, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                           std::to_string(v));
+            return bad(p + "." + name,
+                       "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
         return Ok{};
     };
     return std::visit(
@@ -178,8 +183,8 @@ Status check_shape(const Shape& shape, const std::string& p) {
             } else if constexpr (std::is_same_v<T, TeapotShape>)
                 st = all({positive(s.size, "size"), count(s.tessellation, 1, 256, "tessellation")});
             else if constexpr (std::is_same_v<T, ZigzagShape>)
-                st = all({positive(s.width, "width"), positive(s.depth, "depth"),
-                          count(s.folds, 1, max_segments, "folds")});
+                st = all(
+                    {positive(s.width, "width"), positive(s.depth, "depth"), count(s.folds, 1, max_segments, "folds")});
             else if constexpr (std::is_same_v<T, DiskShape>)
                 st = all({positive(s.radius, "radius"), count(s.segments, 3, max_segments, "segments")});
             else if constexpr (std::is_same_v<T, MeshShape>)
@@ -194,7 +199,8 @@ Status check_light(const Light& l, const std::string& p) {
     if (!non_negative(l.diffuse)) return bad(p + ".diffuse", "must be finite and >= 0, got " + vec(l.diffuse));
     if (!non_negative(l.specular)) return bad(p + ".specular", "must be finite and >= 0, got " + vec(l.specular));
     if (!finite(l.position)) return bad(p + ".position", "must be finite, got " + vec(l.position));
-    if ((l.type == LightType::directional || l.type == LightType::spot) && (!finite(l.direction) || glm::length(l.direction) == 0))
+    if ((l.type == LightType::directional || l.type == LightType::spot) &&
+        (!finite(l.direction) || glm::length(l.direction) == 0))
         return bad(p + ".direction", "must be a non-zero vector, got " + vec(l.direction));
     // Attenuation and range shape point, spot and area lights; a directional light ignores them
     // (a scene file refuses them there, a glTF directional light keeps the struct's values).
@@ -206,17 +212,20 @@ Status check_light(const Light& l, const std::string& p) {
     if (l.type == LightType::spot) {
         if (!((l.cutoff_deg >= 0 && l.cutoff_deg <= 90) || l.cutoff_deg == 180))
             return bad(p + ".cutoff_deg", "must be in [0, 90] or 180, got " + num(l.cutoff_deg));
-        if (!(l.exponent >= 0) || !std::isfinite(l.exponent)) return bad(p + ".exponent", "must be >= 0, got " + num(l.exponent));
-        if (l.spot_form == SpotForm::smooth && !(l.inner_cone_deg >= 0 && l.inner_cone_deg <= l.outer_cone_deg && l.outer_cone_deg <= 90))
-            return bad(p + ".outer_cone_deg", "cones must satisfy 0 <= inner <= outer <= 90, got " + num(l.inner_cone_deg) +
-                                                  " and " + num(l.outer_cone_deg));
+        if (!(l.exponent >= 0) || !std::isfinite(l.exponent))
+            return bad(p + ".exponent", "must be >= 0, got " + num(l.exponent));
+        if (l.spot_form == SpotForm::smooth &&
+            !(l.inner_cone_deg >= 0 && l.inner_cone_deg <= l.outer_cone_deg && l.outer_cone_deg <= 90))
+            return bad(p + ".outer_cone_deg", "cones must satisfy 0 <= inner <= outer <= 90, got " +
+                                                  num(l.inner_cone_deg) + " and " + num(l.outer_cone_deg));
     }
     if (l.type == LightType::area) {
         if (!finite(l.center) || !finite(l.u) || !finite(l.v)) return bad(p, "center, u and v must be finite");
         if (glm::length(l.u) == 0) return bad(p + ".u", "must be a non-zero vector");
         if (l.samples_u < 1 || l.samples_v < 1 || l.samples_u * int64_t(l.samples_v) > max_samples_per_light)
             return bad(p + ".samples", "must be >= 1 each and at most " + std::to_string(max_samples_per_light) +
-                                           " in all, got " + std::to_string(l.samples_u) + "x" + std::to_string(l.samples_v));
+                                           " in all, got " + std::to_string(l.samples_u) + "x" +
+                                           std::to_string(l.samples_v));
     }
     return Ok{};
 }
@@ -225,12 +234,13 @@ Status check_light(const Light& l, const std::string& p) {
 Status check_textures(const Scene& scene) {
     if (scene.images.size() > max_texture_count || scene.textures.size() > max_texture_count)
         return bad("textures", "at most " + std::to_string(max_texture_count) + " images and textures, got " +
-                                   std::to_string(scene.images.size()) + " and " + std::to_string(scene.textures.size()));
+                                   std::to_string(scene.images.size()) + " and " +
+                                   std::to_string(scene.textures.size()));
     for (size_t i = 0; i < scene.images.size(); ++i) {
         const TextureImage& im = scene.images[i];
         if (im.width < 1 || im.height < 1 || im.width > max_texture_size || im.height > max_texture_size)
-            return bad(at("images", i), "width and height must be in [1, " + std::to_string(max_texture_size) + "], got " +
-                                            std::to_string(im.width) + "x" + std::to_string(im.height));
+            return bad(at("images", i), "width and height must be in [1, " + std::to_string(max_texture_size) +
+                                            "], got " + std::to_string(im.width) + "x" + std::to_string(im.height));
         if (im.rgba.size() != size_t(im.width) * size_t(im.height) * 4)
             return bad(at("images", i) + ".rgba", "must hold width * height * 4 bytes (" +
                                                       std::to_string(size_t(im.width) * size_t(im.height) * 4) +
@@ -251,9 +261,11 @@ Material default_material() { return default_material(scene_defaults(Compat::non
 Status validate_scene(const Scene& scene) {
     if (Status s = check_camera(scene.camera); !s) return s;
     if (Status s = check_render(scene.render); !s) return s;
-    if (!non_negative(scene.global_ambient)) return bad("ambient", "must be finite and >= 0, got " + vec(scene.global_ambient));
+    if (!non_negative(scene.global_ambient))
+        return bad("ambient", "must be finite and >= 0, got " + vec(scene.global_ambient));
     if (scene.materials.size() > max_materials)
-        return bad("materials", "at most " + std::to_string(max_materials) + ", got " + std::to_string(scene.materials.size()));
+        return bad("materials",
+                   "at most " + std::to_string(max_materials) + ", got " + std::to_string(scene.materials.size()));
     for (size_t i = 0; i < scene.materials.size(); ++i)
         if (Status s = check_material(scene.materials[i], at("materials", i), scene.textures.size()); !s) return s;
     if (Status s = check_textures(scene); !s) return s;
@@ -263,11 +275,13 @@ Status validate_scene(const Scene& scene) {
         const std::string p = at("objects", i);
         if (o.material >= materials)
             return bad(p + ".material", std::to_string(o.material) + " is out of range (the scene has " +
-                                            std::to_string(materials) + (materials == 1 ? " material)" : " materials)"));
+                                            std::to_string(materials) +
+                                            (materials == 1 ? " material)" : " materials)"));
         for (int c = 0; c < 4; ++c)
             if (!finite(dvec3(o.transform[c])) || !std::isfinite(o.transform[c][3]))
                 return bad(p + ".transform", "must be finite");
-        if (!(o.crease_deg >= 0 && o.crease_deg <= 180)) return bad(p + ".crease_deg", "must be in [0, 180], got " + num(o.crease_deg));
+        if (!(o.crease_deg >= 0 && o.crease_deg <= 180))
+            return bad(p + ".crease_deg", "must be in [0, 180], got " + num(o.crease_deg));
         if (Status s = check_shape(o.shape, p + ".shape"); !s) return s;
     }
     if (scene.lights.size() > max_lights)

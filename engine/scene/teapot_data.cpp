@@ -8,6 +8,8 @@
 
 namespace glint {
 
+// Four control points a line, as the listing has them.
+// clang-format off
 const TeapotPatch teapot_patches[teapot_patch_count] = {
     // 0: rim
     {{
@@ -234,5 +236,6 @@ const TeapotPatch teapot_patches[teapot_patch_count] = {
         {0.0, -1.5, 0.15}, {0.84, -1.5, 0.15}, {1.5, -0.84, 0.15}, {1.5, 0.0, 0.15},
     }},
 };
+// clang-format on
 
 } // namespace glint

@@ -40,15 +40,24 @@ uint64_t shape_face_count(const Shape& shape) {
     return std::visit(
         [&](const auto& s) -> uint64_t {
             using T = std::decay_t<decltype(s)>;
-            if constexpr (std::is_same_v<T, SphereShape> || std::is_same_v<T, TorusShape>) return u(s.segments) * u(s.rings);
-            else if constexpr (std::is_same_v<T, IcosphereShape>) return uint64_t(20) << (2 * std::clamp(s.subdivisions, 0, 20));
-            else if constexpr (std::is_same_v<T, PlaneShape>) return u(s.subdivisions) * u(s.subdivisions);
-            else if constexpr (std::is_same_v<T, CubeShape>) return 6 * u(s.subdivisions) * u(s.subdivisions);
-            else if constexpr (std::is_same_v<T, CylinderShape>) return 3 * u(s.segments); // side quads, caps at worst as fans
-            else if constexpr (std::is_same_v<T, TeapotShape>) return 32 * u(s.tessellation) * u(s.tessellation);
-            else if constexpr (std::is_same_v<T, ZigzagShape>) return 2 * u(s.folds);
-            else if constexpr (std::is_same_v<T, DiskShape>) return u(s.segments);
-            else return s.mesh ? uint64_t(s.mesh->face_count()) : 0;
+            if constexpr (std::is_same_v<T, SphereShape> || std::is_same_v<T, TorusShape>)
+                return u(s.segments) * u(s.rings);
+            else if constexpr (std::is_same_v<T, IcosphereShape>)
+                return uint64_t(20) << (2 * std::clamp(s.subdivisions, 0, 20));
+            else if constexpr (std::is_same_v<T, PlaneShape>)
+                return u(s.subdivisions) * u(s.subdivisions);
+            else if constexpr (std::is_same_v<T, CubeShape>)
+                return 6 * u(s.subdivisions) * u(s.subdivisions);
+            else if constexpr (std::is_same_v<T, CylinderShape>)
+                return 3 * u(s.segments); // side quads, caps at worst as fans
+            else if constexpr (std::is_same_v<T, TeapotShape>)
+                return 32 * u(s.tessellation) * u(s.tessellation);
+            else if constexpr (std::is_same_v<T, ZigzagShape>)
+                return 2 * u(s.folds);
+            else if constexpr (std::is_same_v<T, DiskShape>)
+                return u(s.segments);
+            else
+                return s.mesh ? uint64_t(s.mesh->face_count()) : 0;
         },
         shape);
 }

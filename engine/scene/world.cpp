@@ -23,8 +23,8 @@ glm::dmat3 normal_matrix(const glm::dmat3& m) {
 
 // Cubes and zig-zags have no shape normals; `automatic` shows their facets.
 NormalMode effective_mode(const Object& object) {
-    const bool faceted = std::holds_alternative<CubeShape>(object.shape) ||
-                         std::holds_alternative<ZigzagShape>(object.shape);
+    const bool faceted =
+        std::holds_alternative<CubeShape>(object.shape) || std::holds_alternative<ZigzagShape>(object.shape);
     return object.normals == NormalMode::automatic && faceted ? NormalMode::face : object.normals;
 }
 

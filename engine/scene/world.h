@@ -12,9 +12,9 @@ struct WorldMesh {
     // Per vertex (world space; normals unit length, transformed by the inverse transpose).
     std::vector<dvec3> positions;
     std::vector<dvec3> normals;
-    std::vector<dvec3> tints;          // vertex colour (1,1,1 when the mesh has none)
-    std::vector<uint32_t> materials;   // material index of the vertex's object
-    std::vector<dvec2> uv0, uv1;       // texture coordinates (0,0 when the mesh has none)
+    std::vector<dvec3> tints;        // vertex colour (1,1,1 when the mesh has none)
+    std::vector<uint32_t> materials; // material index of the vertex's object
+    std::vector<dvec2> uv0, uv1;     // texture coordinates (0,0 when the mesh has none)
     // Per polygon face.
     std::vector<uint32_t> face_offsets{0};
     std::vector<uint32_t> face_indices;

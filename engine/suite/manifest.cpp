@@ -33,7 +33,8 @@ DiffPolicy read_policy(const Json& j, const std::string& path, DiffPolicy base) 
     if (auto v = r.number("fail_percent", Range{0, 100})) base.fail.percent = *v;
     if (auto v = r.number("hard_fail", Range{0, big})) base.fail.hard = *v;
     if (auto v = r.number("allow_failures", Range{0, 1e15})) {
-        if (*v != std::floor(*v)) fail(r.path_of("allow_failures"), "must be a whole number, got " + describe(*r.get("allow_failures")));
+        if (*v != std::floor(*v))
+            fail(r.path_of("allow_failures"), "must be a whole number, got " + describe(*r.get("allow_failures")));
         base.fail.allowed_pixels = uint64_t(*v);
     }
     const bool warn = r.has("warn") || r.has("warn_percent") || r.has("hard_warn");
@@ -62,7 +63,8 @@ bool glob_match(std::string_view pattern, std::string_view name) {
 // The scene files an entry names: itself, or the regular files its glob matches, sorted.
 std::vector<fs::path> expand_scene(const fs::path& base, const std::string& text, const std::string& path) {
     if (text.empty()) fail(path, "must name a scene file, got \"\"");
-    if (fs::path(text).is_absolute()) fail(path, "must be relative to the manifest's folder, got " + describe(Json(text)));
+    if (fs::path(text).is_absolute())
+        fail(path, "must be relative to the manifest's folder, got " + describe(Json(text)));
     const fs::path full = (base / text).lexically_normal();
     const std::string file = full.filename().string();
     const std::string folder = full.parent_path().string();
@@ -71,10 +73,13 @@ std::vector<fs::path> expand_scene(const fs::path& base, const std::string& text
     if (file.find_first_of("*?") == std::string::npos) return {full};
     std::vector<fs::path> out;
     std::error_code ec;
-    for (auto it = fs::directory_iterator(full.parent_path(), ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-        if (it->is_regular_file(ec) && glob_match(file, it->path().filename().string())) out.push_back(it->path().lexically_normal());
+    for (auto it = fs::directory_iterator(full.parent_path(), ec); !ec && it != fs::directory_iterator();
+         it.increment(ec))
+        if (it->is_regular_file(ec) && glob_match(file, it->path().filename().string()))
+            out.push_back(it->path().lexically_normal());
     std::sort(out.begin(), out.end());
-    if (out.empty()) fail(path, "the glob " + describe(Json(text)) + " matches no file in " + full.parent_path().string());
+    if (out.empty())
+        fail(path, "the glob " + describe(Json(text)) + " matches no file in " + full.parent_path().string());
     return out;
 }
 
@@ -90,7 +95,8 @@ std::string substitute(std::string text, const std::map<std::string, std::string
         const std::string key = text.substr(i + 1, close - i - 1);
         auto it = vars.find(key);
         if (it == vars.end())
-            fail(path, "unknown placeholder {" + key + "} in " + describe(Json(text)) + "; known: {scene}, {shading}, {name}");
+            fail(path, "unknown placeholder {" + key + "} in " + describe(Json(text)) +
+                           "; known: {scene}, {shading}, {name}");
         out += it->second;
         i = close;
     }
@@ -106,7 +112,8 @@ RenderOverrides read_overrides(ObjectReader& r) {
         o.msaa = m;
     }
     o.area_samples = r.integer("area_samples", 1, 4096);
-    o.specular = r.enumeration<SpecularModel>("specular", {{"phong", SpecularModel::phong}, {"blinn", SpecularModel::blinn}});
+    o.specular =
+        r.enumeration<SpecularModel>("specular", {{"phong", SpecularModel::phong}, {"blinn", SpecularModel::blinn}});
     o.viewer = r.enumeration<Viewer>("viewer", {{"local", Viewer::local}, {"infinite", Viewer::infinite}});
     o.flat_convention = r.enumeration<FlatConvention>(
         "flat_convention", {{"centroid", FlatConvention::centroid}, {"provoking", FlatConvention::provoking}});
@@ -130,8 +137,10 @@ Suite parse_suite(const Json& root, const fs::path& manifest) {
     for (size_t i = 0; i < cases.size(); ++i) {
         const std::string path = index_path("cases", i);
         ObjectReader c(cases[i], path, "a case");
-        const std::string scene_text = read_string(c.require("scene", "each case names a scene file or glob"), c.path_of("scene"));
-        const std::string golden = read_string(c.require("golden", "each case names its golden image"), c.path_of("golden"));
+        const std::string scene_text =
+            read_string(c.require("scene", "each case names a scene file or glob"), c.path_of("scene"));
+        const std::string golden =
+            read_string(c.require("golden", "each case names its golden image"), c.path_of("golden"));
         const std::optional<std::string> name_template = c.string("name");
         std::vector<std::optional<Shading>> shadings{std::nullopt};
         bool expanded = false;
@@ -168,8 +177,9 @@ Suite parse_suite(const Json& root, const fs::path& manifest) {
                 sc.overrides = overrides;
                 if (shading) sc.overrides.shading = shading;
                 sc.policy = policy;
-                sc.name = name_template ? substitute(*name_template, vars, c.path_of("name"))
-                                        : scene.stem().string() + (expanded ? std::string(".") + shading_name(*shading) : "");
+                sc.name = name_template
+                              ? substitute(*name_template, vars, c.path_of("name"))
+                              : scene.stem().string() + (expanded ? std::string(".") + shading_name(*shading) : "");
                 if (sc.name.empty() || sc.name.find_first_of("/\\") != std::string::npos || sc.name[0] == '.')
                     fail(c.path_of("name"), "a case name must be a plain file name, got " + describe(Json(sc.name)));
                 vars["name"] = sc.name;
@@ -199,7 +209,8 @@ Result<Suite> load_suite(const fs::path& manifest) {
     if (!fs::is_regular_file(status)) return input_error(name + ": cannot open the suite manifest: not a regular file");
     const uintmax_t size = fs::file_size(manifest, ec);
     if (!ec && size > max_file_bytes)
-        return input_error(name + ": the manifest is " + std::to_string(size) + " bytes, at most " + std::to_string(max_file_bytes));
+        return input_error(name + ": the manifest is " + std::to_string(size) + " bytes, at most " +
+                           std::to_string(max_file_bytes));
     std::ifstream in(manifest, std::ios::binary);
     if (!in) return input_error(name + ": cannot open the suite manifest");
     std::ostringstream text;
@@ -252,8 +263,8 @@ Result<std::vector<Scene>> load_case_scenes(const Suite& suite) {
             load.compat = compat;
             Result<Scene> scene = load_scene_file(c.scene, load);
             if (!scene)
-                return input_error(suite.manifest.string() + ": " + c.json_path + " (case " + c.name + "): " +
-                                   scene.error().message);
+                return input_error(suite.manifest.string() + ": " + c.json_path + " (case " + c.name +
+                                   "): " + scene.error().message);
             it = loaded.emplace(key, std::move(*scene)).first;
         }
         scenes.push_back(it->second);

@@ -47,9 +47,9 @@ struct RenderOverrides {
 };
 
 struct SuiteCase {
-    size_t index = 0;       // position in the expanded suite (the report's order)
-    std::string name;       // unique
-    std::string json_path;  // "cases[3]", for messages
+    size_t index = 0;      // position in the expanded suite (the report's order)
+    std::string name;      // unique
+    std::string json_path; // "cases[3]", for messages
     std::filesystem::path scene;
     std::filesystem::path golden;
     RenderOverrides overrides;

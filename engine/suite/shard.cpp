@@ -33,7 +33,8 @@ Result<ShardSpec> parse_shard(const std::string& text) {
     if (slash == std::string::npos || !parse_count(text.substr(0, slash), s.index) ||
         !parse_count(text.substr(slash + 1), s.count) || s.count < 1 || s.count > max_shards || s.index < 1 ||
         s.index > s.count)
-        return input_error("--shard: expected K/N with 1 <= K <= N <= " + std::to_string(max_shards) + ", got '" + text + "'");
+        return input_error("--shard: expected K/N with 1 <= K <= N <= " + std::to_string(max_shards) + ", got '" +
+                           text + "'");
     return s;
 }
 
@@ -41,18 +42,22 @@ Result<ShardSpec> shard_from_environment(size_t count) {
     ShardSpec s;
     if (const char* index = env("JOB_COMPLETION_INDEX")) {
         size_t k = 0;
-        if (!parse_count(index, k)) return input_error(std::string("JOB_COMPLETION_INDEX: expected a whole number, got '") + index + "'");
+        if (!parse_count(index, k))
+            return input_error(std::string("JOB_COMPLETION_INDEX: expected a whole number, got '") + index + "'");
         if (count == 0) {
             const char* n = env("GLINT_SHARD_COUNT");
-            if (!n) return input_error("JOB_COMPLETION_INDEX is set but the shard count is not: pass --shard-count N "
-                                       "(the Job's completions) or set GLINT_SHARD_COUNT");
-            if (!parse_count(n, count)) return input_error(std::string("GLINT_SHARD_COUNT: expected a whole number, got '") + n + "'");
+            if (!n)
+                return input_error("JOB_COMPLETION_INDEX is set but the shard count is not: pass --shard-count N "
+                                   "(the Job's completions) or set GLINT_SHARD_COUNT");
+            if (!parse_count(n, count))
+                return input_error(std::string("GLINT_SHARD_COUNT: expected a whole number, got '") + n + "'");
         }
         s.index = k + 1;
         s.count = count;
     } else if (const char* id = env("SLURM_ARRAY_TASK_ID")) {
         size_t task = 0, min = 0;
-        if (!parse_count(id, task)) return input_error(std::string("SLURM_ARRAY_TASK_ID: expected a whole number, got '") + id + "'");
+        if (!parse_count(id, task))
+            return input_error(std::string("SLURM_ARRAY_TASK_ID: expected a whole number, got '") + id + "'");
         if (const char* m = env("SLURM_ARRAY_TASK_MIN"); m && !parse_count(m, min))
             return input_error(std::string("SLURM_ARRAY_TASK_MIN: expected a whole number, got '") + m + "'");
         const char* n = env("SLURM_ARRAY_TASK_COUNT");

@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr CaseStatus kStatuses[] = {CaseStatus::pass,           CaseStatus::warn,       CaseStatus::fail,
-                                    CaseStatus::mismatch,       CaseStatus::missing_golden, CaseStatus::unreadable,
+constexpr CaseStatus kStatuses[] = {CaseStatus::pass,          CaseStatus::warn,           CaseStatus::fail,
+                                    CaseStatus::mismatch,      CaseStatus::missing_golden, CaseStatus::unreadable,
                                     CaseStatus::missing_output};
 
 std::string num(double v) {
@@ -41,7 +41,8 @@ std::string tier_text(const DiffTier& t) {
 
 // The thresholds in a line for a person (d: max over channels of |expected - actual|, 0-1 scale).
 std::string policy_text(const DiffPolicy& p) {
-    return "thresholds: fail when " + tier_text(p.fail) + "; warn " + (p.warn_enabled ? "when " + tier_text(p.warn) : "off");
+    return "thresholds: fail when " + tier_text(p.fail) + "; warn " +
+           (p.warn_enabled ? "when " + tier_text(p.warn) : "off");
 }
 
 std::string ms(double seconds) {
@@ -65,13 +66,20 @@ std::string title_of(const SuiteReport& r) {
 
 const char* case_status_name(CaseStatus s) {
     switch (s) {
-    case CaseStatus::pass: return "pass";
-    case CaseStatus::warn: return "warn";
-    case CaseStatus::fail: return "fail";
-    case CaseStatus::mismatch: return "mismatch";
-    case CaseStatus::missing_golden: return "missing-golden";
-    case CaseStatus::unreadable: return "unreadable";
-    case CaseStatus::missing_output: return "missing-output";
+    case CaseStatus::pass:
+        return "pass";
+    case CaseStatus::warn:
+        return "warn";
+    case CaseStatus::fail:
+        return "fail";
+    case CaseStatus::mismatch:
+        return "mismatch";
+    case CaseStatus::missing_golden:
+        return "missing-golden";
+    case CaseStatus::unreadable:
+        return "unreadable";
+    case CaseStatus::missing_output:
+        return "missing-output";
     }
     return "?";
 }
@@ -99,7 +107,8 @@ std::string suite_json(const SuiteReport& r) {
     j["suite"] = r.suite;
     j["manifest"] = r.manifest;
     j["suite_size"] = r.suite_size;
-    j["shard"] = r.shard ? nlohmann::json{{"index", r.shard->index}, {"count", r.shard->count}} : nlohmann::json(nullptr);
+    j["shard"] =
+        r.shard ? nlohmann::json{{"index", r.shard->index}, {"count", r.shard->count}} : nlohmann::json(nullptr);
     j["exit_code"] = int(r.exit_code);
     j["verdict"] = diff_code_name(r.exit_code);
     nlohmann::json counts = nlohmann::json::object();
@@ -112,11 +121,19 @@ std::string suite_json(const SuiteReport& r) {
     j["orphan_goldens"] = r.orphans;
     j["cases"] = nlohmann::json::array();
     for (const CaseResult& c : r.cases) {
-        nlohmann::json e = {{"index", c.index}, {"name", c.name}, {"scene", c.scene}, {"shading", c.shading},
-                            {"width", c.width}, {"height", c.height}, {"golden", c.golden},
+        nlohmann::json e = {{"index", c.index},
+                            {"name", c.name},
+                            {"scene", c.scene},
+                            {"shading", c.shading},
+                            {"width", c.width},
+                            {"height", c.height},
+                            {"golden", c.golden},
                             {"actual", c.actual ? nlohmann::json(actual_file(c.name)) : nlohmann::json(nullptr)},
-                            {"status", case_status_name(c.status)}, {"verdict", diff_code_name(c.comparison.code)},
-                            {"exit_code", int(c.comparison.code)}, {"reason", c.comparison.reason}, {"cost", c.cost},
+                            {"status", case_status_name(c.status)},
+                            {"verdict", diff_code_name(c.comparison.code)},
+                            {"exit_code", int(c.comparison.code)},
+                            {"reason", c.comparison.reason},
+                            {"cost", c.cost},
                             {"policy", policy_json(c.policy)},
                             {"seconds", {{"render", c.render_seconds}, {"compare", c.compare_seconds}}},
                             {"metrics", c.comparison.metrics ? metrics_json(*c.comparison.metrics, c.comparison.verdict)
@@ -133,8 +150,9 @@ std::string suite_junit(const SuiteReport& r) {
         cs.push_back(c.comparison);
         cs.back().expected.reset();
         cs.back().actual.reset();
-        details.push_back("status " + std::string(case_status_name(c.status)) + "\nscene " + c.scene + " (" + c.shading +
-                          ", " + std::to_string(c.width) + "x" + std::to_string(c.height) + ")\n" + policy_text(c.policy));
+        details.push_back("status " + std::string(case_status_name(c.status)) + "\nscene " + c.scene + " (" +
+                          c.shading + ", " + std::to_string(c.width) + "x" + std::to_string(c.height) + ")\n" +
+                          policy_text(c.policy));
     }
     return junit_xml(cs, title_of(r), "glint.check." + r.suite, details);
 }
@@ -156,7 +174,8 @@ Result<std::string> suite_html(const SuiteReport& r) {
             }
         }
         e->status = upper(case_status_name(c.status));
-        e->facts = {"scene " + c.scene + ", " + c.shading + ", " + std::to_string(c.width) + "x" + std::to_string(c.height),
+        e->facts = {"scene " + c.scene + ", " + c.shading + ", " + std::to_string(c.width) + "x" +
+                        std::to_string(c.height),
                     policy_text(c.policy)};
         e->timing = "render " + ms(c.render_seconds) + ", compare " + ms(c.compare_seconds);
         entries.push_back(std::move(*e));
@@ -184,8 +203,8 @@ DiffTier read_tier(const Json& j, const std::string& path) {
     DiffTier t;
     t.threshold = json_io::read_number(field(j, path, "threshold"), path + ".threshold", json_io::Range{0, 1e300});
     t.percent = json_io::read_number(field(j, path, "percent"), path + ".percent", json_io::Range{0, 100});
-    t.allowed_pixels = uint64_t(json_io::read_number(field(j, path, "allowed_pixels"), path + ".allowed_pixels",
-                                                     json_io::Range{0, 1e18}));
+    t.allowed_pixels = uint64_t(
+        json_io::read_number(field(j, path, "allowed_pixels"), path + ".allowed_pixels", json_io::Range{0, 1e18}));
     t.hard = number_or_inf(field(j, path, "hard"), path + ".hard");
     return t;
 }
@@ -208,7 +227,8 @@ SuiteReport parse_report(const Json& root, const fs::path& folder) {
                             size_t(json_io::read_int(field(shard, "shard", "count"), "shard.count", 1, 4096))};
     const Json& orphans = field(root, "", "orphan_goldens");
     if (!orphans.is_array()) json_io::fail("orphan_goldens", "expected an array");
-    for (size_t i = 0; i < orphans.size(); ++i) r.orphans.push_back(json_io::read_string(orphans[i], json_io::index_path("orphan_goldens", i)));
+    for (size_t i = 0; i < orphans.size(); ++i)
+        r.orphans.push_back(json_io::read_string(orphans[i], json_io::index_path("orphan_goldens", i)));
     const Json& cases = field(root, "", "cases");
     if (!cases.is_array()) json_io::fail("cases", "expected an array");
     for (size_t i = 0; i < cases.size(); ++i) {
@@ -234,9 +254,10 @@ SuiteReport parse_report(const Json& root, const fs::path& folder) {
         const int code = json_io::read_int(field(e, p, "exit_code"), p + ".exit_code", 0, 255);
         const std::string reason = json_io::read_string(field(e, p, "reason"), p + ".reason");
         const Json& seconds = field(e, p, "seconds");
-        c.render_seconds = json_io::read_number(field(seconds, p + ".seconds", "render"), p + ".seconds.render", json_io::Range{0, 1e9});
-        const double compare_seconds =
-            json_io::read_number(field(seconds, p + ".seconds", "compare"), p + ".seconds.compare", json_io::Range{0, 1e9});
+        c.render_seconds = json_io::read_number(field(seconds, p + ".seconds", "render"), p + ".seconds.render",
+                                                json_io::Range{0, 1e9});
+        const double compare_seconds = json_io::read_number(field(seconds, p + ".seconds", "compare"),
+                                                            p + ".seconds.compare", json_io::Range{0, 1e9});
         std::string render_error;
         if (status == CaseStatus::missing_output) {
             const std::string prefix = "no output: ";
@@ -268,7 +289,8 @@ SuiteReport parse_report(const Json& root, const fs::path& folder) {
 Result<SuiteReport> read_suite_report(const fs::path& folder) {
     const fs::path path = folder / "report.json";
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) return input_error(path.string() + ": no shard report here (glint check --out writes it)");
+    if (!fs::is_regular_file(path, ec))
+        return input_error(path.string() + ": no shard report here (glint check --out writes it)");
     const uintmax_t size = fs::file_size(path, ec);
     if (ec || size > (uintmax_t(1) << 30)) return input_error(path.string() + ": too large or unreadable");
     std::ifstream in(path, std::ios::binary);
@@ -295,16 +317,18 @@ Result<SuiteReport> merge_reports(std::vector<SuiteReport> shards) {
     merged.orphans = first.orphans;
     std::set<size_t> ks;
     for (const SuiteReport& s : shards) {
-        if (!s.shard) return input_error("--merge: the report of suite " + s.suite + " is not a shard's (it has no \"shard\")");
+        if (!s.shard)
+            return input_error("--merge: the report of suite " + s.suite + " is not a shard's (it has no \"shard\")");
         if (s.suite != first.suite || s.manifest != first.manifest || s.suite_size != first.suite_size)
-            return input_error("--merge: shards of different suites: " + first.manifest + " (" + std::to_string(first.suite_size) +
-                               " cases) and " + s.manifest + " (" + std::to_string(s.suite_size) + " cases)");
+            return input_error("--merge: shards of different suites: " + first.manifest + " (" +
+                               std::to_string(first.suite_size) + " cases) and " + s.manifest + " (" +
+                               std::to_string(s.suite_size) + " cases)");
         if (s.shard->count != first.shard->count)
             return input_error("--merge: shards of different counts: " + std::to_string(first.shard->count) + " and " +
                                std::to_string(s.shard->count));
         if (!ks.insert(s.shard->index).second)
-            return input_error("--merge: shard " + std::to_string(s.shard->index) + "/" + std::to_string(s.shard->count) +
-                               " is given twice");
+            return input_error("--merge: shard " + std::to_string(s.shard->index) + "/" +
+                               std::to_string(s.shard->count) + " is given twice");
     }
     if (ks.size() != first.shard->count) {
         std::string missing;
@@ -316,8 +340,9 @@ Result<SuiteReport> merge_reports(std::vector<SuiteReport> shards) {
     for (SuiteReport& s : shards)
         for (CaseResult& c : s.cases) {
             if (c.index >= merged.suite_size)
-                return input_error("--merge: shard " + std::to_string(s.shard->index) + " has case #" + std::to_string(c.index) +
-                                   " of a " + std::to_string(merged.suite_size) + "-case suite");
+                return input_error("--merge: shard " + std::to_string(s.shard->index) + " has case #" +
+                                   std::to_string(c.index) + " of a " + std::to_string(merged.suite_size) +
+                                   "-case suite");
             if (auto it = by_index.find(c.index); it != by_index.end())
                 return input_error("--merge: case " + c.name + " is in shard " + std::to_string(it->second.first) +
                                    " and in shard " + std::to_string(s.shard->index));
@@ -327,8 +352,8 @@ Result<SuiteReport> merge_reports(std::vector<SuiteReport> shards) {
         std::string missing;
         for (size_t i = 0, n = 0; i < merged.suite_size && n < 10; ++i)
             if (!by_index.count(i)) missing += (n++ ? ", #" : "#") + std::to_string(i);
-        return input_error("--merge: " + std::to_string(merged.suite_size - by_index.size()) + " case(s) in no shard (" +
-                           missing + ")");
+        return input_error("--merge: " + std::to_string(merged.suite_size - by_index.size()) +
+                           " case(s) in no shard (" + missing + ")");
     }
     for (auto& [index, entry] : by_index) merged.cases.push_back(std::move(entry.second));
     merged.exit_code = suite_exit_code(merged.cases);

@@ -33,8 +33,8 @@ struct CaseResult {
     double cost = 0; // shard.h's estimate
     DiffPolicy policy;
     CaseStatus status = CaseStatus::pass;
-    Comparison comparison; // its actual_path is the actual image relative to the report's folder
-    std::optional<Image8> actual; // the render (absent: missing output)
+    Comparison comparison;           // its actual_path is the actual image relative to the report's folder
+    std::optional<Image8> actual;    // the render (absent: missing output)
     std::vector<uint8_t> actual_png; // its PNG bytes once encoded (encode_actuals), else empty
     double render_seconds = 0, compare_seconds = 0;
 };

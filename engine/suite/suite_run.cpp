@@ -18,12 +18,18 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 CaseStatus status_of(const Comparison& c, bool golden_exists) {
     switch (c.code) {
-    case DiffCode::pass: return CaseStatus::pass;
-    case DiffCode::warn: return CaseStatus::warn;
-    case DiffCode::fail: return CaseStatus::fail;
-    case DiffCode::mismatch: return CaseStatus::mismatch;
-    case DiffCode::unreadable: return golden_exists ? CaseStatus::unreadable : CaseStatus::missing_golden;
-    default: return CaseStatus::missing_output;
+    case DiffCode::pass:
+        return CaseStatus::pass;
+    case DiffCode::warn:
+        return CaseStatus::warn;
+    case DiffCode::fail:
+        return CaseStatus::fail;
+    case DiffCode::mismatch:
+        return CaseStatus::mismatch;
+    case DiffCode::unreadable:
+        return golden_exists ? CaseStatus::unreadable : CaseStatus::missing_golden;
+    default:
+        return CaseStatus::missing_output;
     }
 }
 
@@ -52,8 +58,8 @@ void judge_case(CaseResult& r, const std::string& render_error) {
     } else {
         CompareOptions o;
         o.policy = r.policy;
-        o.threads = 1;    // one thread per case keeps a shard's other cores for other shards
-        o.ssim = false;   // no policy reads it, and it would cost more than the render
+        o.threads = 1;  // one thread per case keeps a shard's other cores for other shards
+        o.ssim = false; // no policy reads it, and it would cost more than the render
         // A passing case is shown by its render alone (suite_report.h), so the images and the
         // per-pixel error are kept only for a case that did not pass: it is compared again
         // (the same numbers; a failure costs twice, a pass once).
@@ -64,8 +70,8 @@ void judge_case(CaseResult& r, const std::string& render_error) {
         }
         r.comparison.actual_path = actual_file(r.name);
         if (r.comparison.code == DiffCode::unreadable && !fs::exists(r.golden, ec))
-            r.comparison.reason = "no golden " + r.golden + " (look at " + actual_file(r.name) +
-                                  "; glint check --update blesses it)";
+            r.comparison.reason =
+                "no golden " + r.golden + " (look at " + actual_file(r.name) + "; glint check --update blesses it)";
         r.status = status_of(r.comparison, fs::exists(r.golden, ec));
     }
     r.compare_seconds = seconds_since(start);
@@ -82,8 +88,10 @@ std::vector<CaseResult> run_cases(const Suite& suite, const std::vector<size_t>&
         Result<Image8> image = renderer.render(scenes[i]);
         r.render_seconds = seconds_since(start);
         std::string error;
-        if (image) r.actual = std::move(*image);
-        else error = image.error().message;
+        if (image)
+            r.actual = std::move(*image);
+        else
+            error = image.error().message;
         judge_case(r, error);
         out.push_back(std::move(r));
         if (options.progress) options.progress(out.size(), selected.size(), out.back().name);
@@ -103,7 +111,8 @@ std::vector<std::string> orphan_goldens(const Suite& suite) {
         for (auto it = fs::directory_iterator(folder.empty() ? fs::path(".") : folder, ec);
              !ec && it != fs::directory_iterator(); it.increment(ec)) {
             const fs::path p = folder / it->path().filename();
-            if (it->is_regular_file(ec) && p.extension() == ".png" && !used.count(p)) orphans.insert(p.generic_string());
+            if (it->is_regular_file(ec) && p.extension() == ".png" && !used.count(p))
+                orphans.insert(p.generic_string());
         }
     return {orphans.begin(), orphans.end()};
 }

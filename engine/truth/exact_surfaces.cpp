@@ -13,7 +13,8 @@ namespace {
 enum class Kind { sphere, plane, disk, cylinder, torus, box };
 
 // Smallest root t > t_min of a t^2 + b t + c = 0 that passes `accept`.
-template <class F> bool first_quadratic_root(double a, double b, double c, double t_min, F accept, double* t_out) {
+template <class F>
+bool first_quadratic_root(double a, double b, double c, double t_min, F accept, double* t_out) {
     double disc = b * b - 4 * a * c;
     if (disc < 0 || a == 0) return false;
     double s = std::sqrt(disc);
@@ -33,7 +34,7 @@ template <class F> bool first_quadratic_root(double a, double b, double c, doubl
 
 struct ExactScene::Analytic {
     Kind kind;
-    double a = 1, b = 1;  // radius/size, second parameter (height, minor radius)
+    double a = 1, b = 1; // radius/size, second parameter (height, minor radius)
     bool caps = true;
     dmat4 to_object{1.0};
     dmat4 to_world{1.0};
@@ -45,8 +46,8 @@ struct ExactScene::Analytic {
         const double eps = 1e-9;
         switch (kind) {
         case Kind::sphere: {
-            if (!first_quadratic_root(glm::dot(d, d), 2 * glm::dot(o, d), glm::dot(o, o) - a * a, eps,
-                                      [](double) { return true; }, t))
+            if (!first_quadratic_root(
+                    glm::dot(d, d), 2 * glm::dot(o, d), glm::dot(o, o) - a * a, eps, [](double) { return true; }, t))
                 return false;
             *n = (o + *t * d) / a;
             return true;
@@ -68,8 +69,9 @@ struct ExactScene::Analytic {
             double best = std::numeric_limits<double>::infinity();
             dvec3 bn{0};
             double ts;
-            if (first_quadratic_root(d.x * d.x + d.z * d.z, 2 * (o.x * d.x + o.z * d.z), o.x * o.x + o.z * o.z - a * a,
-                                     eps, [&](double tt) { return std::abs(o.y + tt * d.y) <= b / 2; }, &ts)) {
+            if (first_quadratic_root(
+                    d.x * d.x + d.z * d.z, 2 * (o.x * d.x + o.z * d.z), o.x * o.x + o.z * o.z - a * a, eps,
+                    [&](double tt) { return std::abs(o.y + tt * d.y) <= b / 2; }, &ts)) {
                 best = ts;
                 dvec3 p = o + ts * d;
                 bn = dvec3(p.x, 0, p.z) / a;
@@ -238,7 +240,8 @@ SurfaceHit ExactScene::intersect(const Ray& ray) const {
         for (; h.hit(); h = m->bvh->intersect(ray, h.t, best.t)) {
             const Material& mat = scene_->materials[w.materials[w.triangles[3 * h.triangle]]];
             if (!material_has_surface_inputs(mat) && back_face(scene_->render, mat) != BackFace::culled) break;
-            uint32_t i0 = w.triangles[3 * h.triangle], i1 = w.triangles[3 * h.triangle + 1], i2 = w.triangles[3 * h.triangle + 2];
+            uint32_t i0 = w.triangles[3 * h.triangle], i1 = w.triangles[3 * h.triangle + 1],
+                     i2 = w.triangles[3 * h.triangle + 2];
             double b0 = 1 - h.b1 - h.b2;
             dvec3 ng = glm::cross(w.positions[i1] - w.positions[i0], w.positions[i2] - w.positions[i0]);
             if (glm::dot(ng, ray.direction) > 0 && back_face(scene_->render, mat) == BackFace::culled) continue;
@@ -247,7 +250,8 @@ SurfaceHit ExactScene::intersect(const Ray& ray) const {
             if (!masked_out(mat, t.alpha)) break;
         }
         if (!h.hit()) continue;
-        uint32_t i0 = w.triangles[3 * h.triangle], i1 = w.triangles[3 * h.triangle + 1], i2 = w.triangles[3 * h.triangle + 2];
+        uint32_t i0 = w.triangles[3 * h.triangle], i1 = w.triangles[3 * h.triangle + 1],
+                 i2 = w.triangles[3 * h.triangle + 2];
         double b0 = 1 - h.b1 - h.b2;
         dvec3 ng = glm::cross(w.positions[i1] - w.positions[i0], w.positions[i2] - w.positions[i0]);
         double lg = glm::length(ng);

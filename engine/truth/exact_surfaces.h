@@ -18,7 +18,7 @@ namespace glint {
 struct SurfaceHit {
     double t = std::numeric_limits<double>::infinity();
     dvec3 position{0};
-    dvec3 normal{0, 1, 0};   // unit, world space, the surface's outward (front) side
+    dvec3 normal{0, 1, 0};    // unit, world space, the surface's outward (front) side
     dvec3 geometric{0, 1, 0}; // unit front-side geometric normal (decides which side the ray hit)
     dvec3 tint{1};
     dvec2 uv0{0.0}, uv1{0.0}; // texture coordinates (meshes; analytic shapes have none: 0)

@@ -142,7 +142,8 @@ dvec3 TruthSampler::area_integral(size_t k, const Ray& ray, const SurfaceHit& h)
     dvec3 c = integrate(s_->areas.at(k), m, h.position, n, V, ctx.options, s_->opt, s_->unconverged, &order);
     s_->integrals.fetch_add(1, std::memory_order_relaxed);
     int seen = s_->highest.load();
-    while (order > seen && !s_->highest.compare_exchange_weak(seen, order)) {}
+    while (order > seen && !s_->highest.compare_exchange_weak(seen, order)) {
+    }
     return c;
 }
 

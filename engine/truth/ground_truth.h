@@ -22,10 +22,10 @@
 namespace glint {
 
 struct TruthOptions {
-    double tolerance = 1e-6;   // convergence of each area-light integral, per channel
-    int max_order_1d = 1024;   // line lights
-    int max_order_2d = 256;    // rect and disk lights (per axis)
-    int threads = 0;           // 0: all cores
+    double tolerance = 1e-6; // convergence of each area-light integral, per channel
+    int max_order_1d = 1024; // line lights
+    int max_order_2d = 256;  // rect and disk lights (per axis)
+    int threads = 0;         // 0: all cores
     int teapot_tessellation = 64;
     // > 1: pixels on a silhouette (silhouette_mask) are supersampled with k x k stratified rays,
     // so the truth holds each edge pixel's coverage-weighted colour ("image" tolerance scope).
@@ -36,7 +36,7 @@ struct TruthOptions {
 struct TruthStats {
     double ms = 0;
     size_t covered_pixels = 0;
-    size_t unconverged = 0;    // area-light integrals that hit the maximum order
+    size_t unconverged = 0; // area-light integrals that hit the maximum order
     size_t integrals = 0;
     int highest_order = 0;
 };
@@ -45,8 +45,8 @@ struct GroundTruth {
     ImageF image;                 // surfaces through display_color (exposure, tone map, clamp), alpha 1
     std::vector<uint32_t> object; // per pixel: object index, UINT32_MAX for background
     TruthStats stats;
-    int coverage_samples = 1;     // per axis at silhouettes (TruthOptions::coverage_samples)
-    size_t coverage_pixels = 0;   // pixels supersampled
+    int coverage_samples = 1;   // per axis at silhouettes (TruthOptions::coverage_samples)
+    size_t coverage_pixels = 0; // pixels supersampled
 };
 
 // The truth of single rays and pixels, for estimators that need it at a few pixels only

@@ -10,7 +10,8 @@
 
 namespace glint {
 
-template <class F> void parallel_rows(int rows, int threads, F&& body) {
+template <class F>
+void parallel_rows(int rows, int threads, F&& body) {
     if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
     threads = std::min(threads, std::max(rows, 1));
     std::atomic<int> next{0};

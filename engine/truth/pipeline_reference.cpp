@@ -39,8 +39,9 @@ PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh&
 
     auto material_at = [&](uint32_t material, dvec3 tint) { return tinted(scene.materials[material], tint); };
     // Surface inputs (textures, masks, sides: model/texturing.h), as the SURFACE variants have them.
-    const bool surface = std::any_of(scene.materials.begin(), scene.materials.end(),
-                                     [](const Material& m) { return material_has_surface_inputs(m) || m.double_sided; });
+    const bool surface = std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
+        return material_has_surface_inputs(m) || m.double_sided;
+    });
     auto two_sided = [&](uint32_t material) { return back_face(r, scene.materials[material]) == BackFace::flipped; };
     // The vertex-lit modes of a surface scene light two parts of the material (as
     // shaders/surface_color.glsl): ka and kd terms (`lit`, which a texel multiplies), and specular.

@@ -17,8 +17,8 @@
 namespace glint {
 
 struct PipelineReference {
-    ImageF image;                    // surfaces through display_color, like the GPU's clamped output
-    std::vector<uint32_t> triangle;  // per pixel: hit triangle, UINT32_MAX for background
+    ImageF image;                   // surfaces through display_color, like the GPU's clamped output
+    std::vector<uint32_t> triangle; // per pixel: hit triangle, UINT32_MAX for background
 };
 
 PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh& world, int threads = 0);

@@ -12,7 +12,8 @@ TriangleBvh::TriangleBvh(const WorldMesh& world) : world_(world) {
     for (size_t t = 0; t < n; ++t) {
         order_[t] = uint32_t(t);
         centroids_[t] = (world.positions[world.triangles[3 * t]] + world.positions[world.triangles[3 * t + 1]] +
-                         world.positions[world.triangles[3 * t + 2]]) / 3.0;
+                         world.positions[world.triangles[3 * t + 2]]) /
+                        3.0;
     }
     nodes_.reserve(2 * n / 2 + 1);
     if (n > 0) build(0, uint32_t(n), 0);

@@ -21,8 +21,7 @@ class TriangleBvh {
 public:
     explicit TriangleBvh(const WorldMesh& world);
     // Nearest hit with t in (t_min, t_max).
-    Hit intersect(const Ray& ray, double t_min = 0.0,
-                  double t_max = std::numeric_limits<double>::infinity()) const;
+    Hit intersect(const Ray& ray, double t_min = 0.0, double t_max = std::numeric_limits<double>::infinity()) const;
 
 private:
     struct Node {

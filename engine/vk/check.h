@@ -11,9 +11,8 @@ const char* result_name(VkResult result);
 
 } // namespace glint::vk
 
-#define VK_CHECK(call)                                                                      \
-    do {                                                                                    \
-        VkResult vk_check_result_ = (call);                                                 \
-        if (vk_check_result_ != VK_SUCCESS)                                                 \
-            ::glint::vk::check_failed(#call, __FILE__, __LINE__, vk_check_result_);         \
+#define VK_CHECK(call)                                                                                                 \
+    do {                                                                                                               \
+        VkResult vk_check_result_ = (call);                                                                            \
+        if (vk_check_result_ != VK_SUCCESS) ::glint::vk::check_failed(#call, __FILE__, __LINE__, vk_check_result_);    \
     } while (0)

@@ -21,8 +21,7 @@ std::atomic<uint32_t> g_acknowledged{0};
 
 VKAPI_ATTR VkBool32 VKAPI_CALL on_debug_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                 VkDebugUtilsMessageTypeFlagsEXT,
-                                                const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                void* user) {
+                                                const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
     if (severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) return VK_FALSE;
     auto* ctx = static_cast<Context*>(user);
     ctx->validation_messages.fetch_add(1);
@@ -45,11 +44,16 @@ std::string version_string(uint32_t v) {
 
 const char* type_name(VkPhysicalDeviceType t) {
     switch (t) {
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete-gpu";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated-gpu";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual-gpu";
-    default: return "other";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+        return "cpu";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+        return "discrete-gpu";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+        return "integrated-gpu";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+        return "virtual-gpu";
+    default:
+        return "other";
     }
 }
 
@@ -111,7 +115,8 @@ DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
         info.rejected = "has no queue family with graphics and compute";
     else if (!f13.dynamicRendering || !f13.synchronization2)
         info.rejected = "lacks dynamicRendering or synchronization2";
-    else if (!color_attachment_ok(pd, VK_FORMAT_R8G8B8A8_UNORM) || !color_attachment_ok(pd, VK_FORMAT_R32G32B32A32_SFLOAT))
+    else if (!color_attachment_ok(pd, VK_FORMAT_R8G8B8A8_UNORM) ||
+             !color_attachment_ok(pd, VK_FORMAT_R32G32B32A32_SFLOAT))
         info.rejected = "cannot render to R8G8B8A8_UNORM and R32G32B32A32_SFLOAT";
     else if (p.limits.maxPushConstantsSize < 128)
         info.rejected = "has fewer than 128 bytes of push constants";
@@ -124,11 +129,13 @@ Result<VkInstance> make_instance(bool validation) {
         vkEnumerateInstanceLayerProperties(&n, nullptr);
         std::vector<VkLayerProperties> layers(n);
         vkEnumerateInstanceLayerProperties(&n, layers.data());
-        bool found = std::any_of(layers.begin(), layers.end(),
-                                 [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
+        bool found = std::any_of(layers.begin(), layers.end(), [](const VkLayerProperties& l) {
+            return std::strcmp(l.layerName, kValidationLayer) == 0;
+        });
         if (!found)
             return runtime_error(std::string("validation was requested but ") + kValidationLayer +
-                                 " is not installed (Debian: vulkan-validationlayers)", ErrorDomain::vulkan);
+                                     " is not installed (Debian: vulkan-validationlayers)",
+                                 ErrorDomain::vulkan);
     }
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "glint";
@@ -145,8 +152,10 @@ Result<VkInstance> make_instance(bool validation) {
     VkInstance instance = VK_NULL_HANDLE;
     VkResult r = vkCreateInstance(&ci, nullptr, &instance);
     if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
-        return runtime_error("no Vulkan 1.3 driver is installed (Debian: mesa-vulkan-drivers provides lavapipe)", ErrorDomain::vulkan);
-    if (r != VK_SUCCESS) return runtime_error(std::string("vkCreateInstance failed: ") + result_name(r), ErrorDomain::vulkan);
+        return runtime_error("no Vulkan 1.3 driver is installed (Debian: mesa-vulkan-drivers provides lavapipe)",
+                             ErrorDomain::vulkan);
+    if (r != VK_SUCCESS)
+        return runtime_error(std::string("vkCreateInstance failed: ") + result_name(r), ErrorDomain::vulkan);
     return instance;
 }
 
@@ -160,27 +169,32 @@ std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
 
 // Picks a device per options; fills every DeviceInfo's `rejected` with a reason.
 Result<uint32_t> choose(std::vector<DeviceInfo>& infos, const std::string& wanted) {
-    if (infos.empty()) return runtime_error("no Vulkan device found (Debian: mesa-vulkan-drivers provides lavapipe)", ErrorDomain::device);
+    if (infos.empty())
+        return runtime_error("no Vulkan device found (Debian: mesa-vulkan-drivers provides lavapipe)",
+                             ErrorDomain::device);
     std::string reasons;
     auto list_reasons = [&] {
         std::string s;
         for (const DeviceInfo& d : infos)
-            s += "\n  [" + std::to_string(d.index) + "] " + d.name + ": " + (d.rejected.empty() ? "usable" : d.rejected);
+            s +=
+                "\n  [" + std::to_string(d.index) + "] " + d.name + ": " + (d.rejected.empty() ? "usable" : d.rejected);
         return s;
     };
     int best = -1;
     if (!wanted.empty()) {
         bool numeric = std::all_of(wanted.begin(), wanted.end(), [](unsigned char c) { return std::isdigit(c); });
         for (DeviceInfo& d : infos) {
-            bool match = numeric ? std::to_string(d.index) == wanted
-                                 : lower(d.name).find(lower(wanted)) != std::string::npos;
+            bool match =
+                numeric ? std::to_string(d.index) == wanted : lower(d.name).find(lower(wanted)) != std::string::npos;
             if (!match) {
                 if (d.rejected.empty()) d.rejected = "not the requested device '" + wanted + "'";
                 continue;
             }
             if (d.rejected.empty() && best < 0) best = int(d.index);
         }
-        if (best < 0) return input_error("--device " + wanted + ": no usable device matches:" + list_reasons(), ErrorDomain::device);
+        if (best < 0)
+            return input_error("--device " + wanted + ": no usable device matches:" + list_reasons(),
+                               ErrorDomain::device);
     } else {
         // CPU first (deterministic images), then discrete, integrated, virtual and other GPUs.
         int best_rank = 1 << 30;
@@ -191,7 +205,8 @@ Result<uint32_t> choose(std::vector<DeviceInfo>& infos, const std::string& wante
         }
         if (best < 0) return runtime_error("no usable Vulkan device:" + list_reasons(), ErrorDomain::device);
         for (DeviceInfo& d : infos)
-            if (d.rejected.empty() && int(d.index) != best) d.rejected = "usable, but " + infos[best].name + " is preferred";
+            if (d.rejected.empty() && int(d.index) != best)
+                d.rejected = "usable, but " + infos[best].name + " is preferred";
     }
     infos[best].chosen = true;
     return uint32_t(best);
@@ -266,7 +281,9 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
     auto ctx = std::make_unique<Context>();
     ctx->validation = options.validation || env_flag("GLINT_VALIDATION");
     using Clock = std::chrono::steady_clock;
-    auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    auto ms = [](Clock::time_point a, Clock::time_point b) {
+        return std::chrono::duration<double, std::milli>(b - a).count();
+    };
     auto t0 = Clock::now();
     auto instance = make_instance(ctx->validation);
     if (!instance) return instance.error();
@@ -276,7 +293,8 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
 
     if (ctx->validation) {
         VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-        mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+        mi.messageSeverity =
+            VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
         mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                          VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
         mi.pfnUserCallback = on_debug_message;
@@ -320,7 +338,9 @@ Result<std::unique_ptr<Context>> create_context(const DeviceOptions& options) {
     di.queueCreateInfoCount = 1;
     di.pQueueCreateInfos = &qi;
     VkResult r = vkCreateDevice(ctx->physical, &di, nullptr, &ctx->device);
-    if (r != VK_SUCCESS) return runtime_error("cannot create a Vulkan device on " + ctx->info.name + ": " + result_name(r), ErrorDomain::vulkan);
+    if (r != VK_SUCCESS)
+        return runtime_error("cannot create a Vulkan device on " + ctx->info.name + ": " + result_name(r),
+                             ErrorDomain::vulkan);
     vkGetDeviceQueue(ctx->device, ctx->queue_family, 0, &ctx->queue);
     ctx->device_ms = ms(t2, Clock::now());
     pin_driver_modules_for_sanitizers();

@@ -52,13 +52,16 @@ void acknowledge_validation_messages(uint32_t count);
 Result<std::vector<DeviceInfo>> list_devices(const DeviceOptions& options);
 
 // Runs `record` in a one-time command buffer and waits for it.
-template <class F> void submit_and_wait(Context& ctx, F&& record);
+template <class F>
+void submit_and_wait(Context& ctx, F&& record);
 void submit_and_wait_impl(Context& ctx, void (*record)(VkCommandBuffer, void*), void* user);
 
-template <class F> void submit_and_wait(Context& ctx, F&& record) {
+template <class F>
+void submit_and_wait(Context& ctx, F&& record) {
     using Fn = std::remove_reference_t<F>;
-    submit_and_wait_impl(ctx, [](VkCommandBuffer cmd, void* user) { (*static_cast<Fn*>(user))(cmd); },
-                         const_cast<void*>(static_cast<const void*>(&record)));
+    submit_and_wait_impl(
+        ctx, [](VkCommandBuffer cmd, void* user) { (*static_cast<Fn*>(user))(cmd); },
+        const_cast<void*>(static_cast<const void*>(&record)));
 }
 
 } // namespace glint::vk

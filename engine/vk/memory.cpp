@@ -74,7 +74,8 @@ Buffer create_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags u
     VK_ALLOC_CHECK(vkCreateBuffer(ctx.device, &ci, nullptr, &b.buffer), size, "buffer");
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(ctx.device, b.buffer, &req);
-    VkMemoryPropertyFlags preferred = readback ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT : VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    VkMemoryPropertyFlags preferred =
+        readback ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT : VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     uint32_t type = find_memory_type(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT, preferred);
     b.coherent = (ctx.memory.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -90,8 +91,10 @@ Buffer create_buffer_with(const Context& ctx, const void* data, VkDeviceSize siz
     // Zero-sized buffers are invalid in Vulkan; keep a minimal one so bindings stay valid.
     VkDeviceSize alloc = size > 0 ? size : 16;
     Buffer b = create_buffer(ctx, alloc, usage);
-    if (size > 0) std::memcpy(b.mapped, data, size_t(size));
-    else std::memset(b.mapped, 0, size_t(alloc));
+    if (size > 0)
+        std::memcpy(b.mapped, data, size_t(size));
+    else
+        std::memset(b.mapped, 0, size_t(alloc));
     if (!b.coherent) {
         VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
         range.memory = b.memory;
@@ -143,7 +146,8 @@ Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSam
     ci.tiling = VK_IMAGE_TILING_OPTIMAL;
     ci.usage = usage;
     ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_ALLOC_CHECK(vkCreateImage(ctx.device, &ci, nullptr, &img.image), VkDeviceSize(extent.width) * extent.height, "image");
+    VK_ALLOC_CHECK(vkCreateImage(ctx.device, &ci, nullptr, &img.image), VkDeviceSize(extent.width) * extent.height,
+                   "image");
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, img.image, &req);
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};

@@ -29,7 +29,7 @@ struct Buffer {
     VkBuffer buffer = VK_NULL_HANDLE;
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkDeviceSize size = 0;
-    void* mapped = nullptr;       // persistently mapped (all glint buffers are host visible)
+    void* mapped = nullptr; // persistently mapped (all glint buffers are host visible)
     bool coherent = true;
 
     Buffer() = default;

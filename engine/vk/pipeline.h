@@ -22,7 +22,7 @@ struct GraphicsPipelineDesc {
     VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    bool cull_back = false;             // glTF single-sided materials; otherwise nothing is culled
+    bool cull_back = false; // glTF single-sided materials; otherwise nothing is culled
 };
 
 // Dynamic rendering, triangle lists, no culling unless cull_back (back faces are drawn, lit per two_sided),

@@ -24,7 +24,7 @@ void read_rows(const Context& ctx, const Buffer& buffer, const ReadbackLayout& l
 
 // After the submission has completed: copies the top-left `width` x `height` pixels of the
 // buffer into `out`, whose rows are `out_pitch` bytes apart (a tile into the whole image).
-void read_rect(const Context& ctx, const Buffer& buffer, const ReadbackLayout& layout, uint32_t width,
-               uint32_t height, void* out, size_t out_pitch);
+void read_rect(const Context& ctx, const Buffer& buffer, const ReadbackLayout& layout, uint32_t width, uint32_t height,
+               void* out, size_t out_pitch);
 
 } // namespace glint::vk

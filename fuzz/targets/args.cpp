@@ -19,8 +19,10 @@ int args(const uint8_t* data, size_t size) {
     };
     std::vector<std::string> argv(1);
     for (size_t i = 0; i < size; ++i) {
-        if (data[i] == 0) argv.emplace_back();
-        else argv.back() += char(data[i]);
+        if (data[i] == 0)
+            argv.emplace_back();
+        else
+            argv.back() += char(data[i]);
     }
     Result<cli::Args> parsed = cli::parse_args(argv, specs, "glint fuzz");
     if (!parsed) return 0;

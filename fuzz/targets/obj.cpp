@@ -13,7 +13,8 @@ int obj(const uint8_t* data, size_t size) {
     const std::string_view separator = "\n#MTL\n";
     const size_t at = all.find(separator);
     const std::string_view obj_text = all.substr(0, at);
-    const std::string_view mtl_text = at == std::string_view::npos ? std::string_view() : all.substr(at + separator.size());
+    const std::string_view mtl_text =
+        at == std::string_view::npos ? std::string_view() : all.substr(at + separator.size());
     write_scratch("m.mtl", mtl_text);
     load_model_bytes("m.obj", reinterpret_cast<const uint8_t*>(obj_text.data()), obj_text.size());
     return 0;

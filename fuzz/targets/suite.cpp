@@ -20,7 +20,8 @@ int suite(const uint8_t* data, size_t size) {
     if (!s) return 0;
     Result<std::vector<Scene>> scenes = load_case_scenes(*s);
     if (!scenes) return 0;
-    for (size_t i = 0; i < scenes->size() && i < s->cases.size(); ++i) apply_overrides(s->cases[i].overrides, (*scenes)[i]);
+    for (size_t i = 0; i < scenes->size() && i < s->cases.size(); ++i)
+        apply_overrides(s->cases[i].overrides, (*scenes)[i]);
     return 0;
 }
 

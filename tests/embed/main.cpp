@@ -27,7 +27,7 @@
     __has_include(<glint_shared.h>) || __has_include(<glint_spirv/phong_frag.h>)
 #error "glint::glint exposes an internal include folder"
 #endif
-#if defined(GLM_FORCE_DEPTH_ZERO_TO_ONE) || defined(GLM_FORCE_RADIANS) || defined(GLM_FORCE_LEFT_HANDED) || \
+#if defined(GLM_FORCE_DEPTH_ZERO_TO_ONE) || defined(GLM_FORCE_RADIANS) || defined(GLM_FORCE_LEFT_HANDED) ||            \
     defined(GLM_FORCE_INTRINSICS) || defined(GLM_FORCE_PRECISION_HIGHP_DOUBLE) || defined(GLM_FORCE_SWIZZLE)
 #error "glint::glint defines a GLM_FORCE_* setting for its embedder"
 #endif
@@ -121,6 +121,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "embed: %u Vulkan validation messages\n", n);
         return 1;
     }
-    std::printf("embed: %s: %zu of %d pixels show an object, written to %s\n", argv[1], lit, back->width * back->height, argv[2]);
+    std::printf("embed: %s: %zu of %d pixels show an object, written to %s\n", argv[1], lit, back->width * back->height,
+                argv[2]);
     return 0;
 }

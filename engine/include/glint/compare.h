@@ -56,24 +56,24 @@ struct CompareOptions {
     DiffPolicy policy;
     const ImageF* mask = nullptr; // same size as the images; max(R,G,B) >= 0.5 excludes a pixel
     std::vector<IgnoreRect> ignore;
-    int threads = 0;              // 0: all cores; results do not depend on it
-    bool ssim = true;             // SSIM costs about as much as every other metric together
-    bool keep_images = false;     // keep both images and the per-pixel error for reports
+    int threads = 0;          // 0: all cores; results do not depend on it
+    bool ssim = true;         // SSIM costs about as much as every other metric together
+    bool keep_images = false; // keep both images and the per-pixel error for reports
 };
 
 struct Comparison {
     std::string name;
     std::string expected_path, actual_path; // for display
     DiffCode code = DiffCode::pass;
-    std::string reason; // one sentence: the verdict's reason, or why there is no verdict
+    std::string reason;             // one sentence: the verdict's reason, or why there is no verdict
     std::optional<Metrics> metrics; // absent when the pair could not be compared
     DiffVerdict verdict;
     double seconds = 0.0; // reading + comparing
     // With CompareOptions::keep_images, once both images were read and their sizes match:
     std::optional<ImageF> expected, actual;
-    std::vector<float> error;       // metrics.h's pixel_error (0 where excluded)
-    std::vector<uint8_t> mask;      // width*height, 1 = excluded; empty when nothing is
-    float scale_max = 0.0f;         // heat map scale (report/heatmap.h's auto_scale)
+    std::vector<float> error;  // metrics.h's pixel_error (0 where excluded)
+    std::vector<uint8_t> mask; // width*height, 1 = excluded; empty when nothing is
+    float scale_max = 0.0f;    // heat map scale (report/heatmap.h's auto_scale)
 };
 
 Comparison compare_images(const std::string& name, const CompareImage& expected, const CompareImage& actual,

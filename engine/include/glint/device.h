@@ -28,12 +28,12 @@ struct DeviceOptions {
 struct DeviceInfo {
     uint32_t index = 0;
     std::string name;
-    std::string type;            // "cpu", "discrete-gpu", ...
-    std::string api_version;     // "1.3.230"
-    std::string driver_name;     // "llvmpipe"
-    std::string driver_info;     // "Mesa 22.3.6 (LLVM 15.0.6)"
+    std::string type;        // "cpu", "discrete-gpu", ...
+    std::string api_version; // "1.3.230"
+    std::string driver_name; // "llvmpipe"
+    std::string driver_info; // "Mesa 22.3.6 (LLVM 15.0.6)"
     uint32_t vendor_id = 0, device_id = 0, driver_version = 0;
-    std::string rejected;        // empty when usable; else why glint cannot use it
+    std::string rejected; // empty when usable; else why glint cannot use it
     uint32_t max_image_dimension_2d = 0;
     uint32_t max_push_constants_size = 0;
     uint32_t max_storage_buffer_range = 0;

@@ -31,7 +31,7 @@ namespace glint {
 // the BSD sysexits.h values, so that a typo, a bad scene or a missing device never reads as
 // "the images differ" (2) or "warning" (1). Commands that compare nothing use 0 and 64 and up.
 enum class DiffCode : int {
-    pass = 0,       // also: a command without a comparison finished
+    pass = 0, // also: a command without a comparison finished
     warn = 1,
     fail = 2,
     mismatch = 3,   // sizes or channel layouts differ
@@ -47,7 +47,7 @@ const char* diff_code_name(DiffCode code); // "PASS", "WARN", "FAIL", "MISMATCH"
 
 struct DiffTier {
     double threshold = 1e-6;
-    double percent = 0.0;   // share of compared pixels (0-100) allowed over threshold
+    double percent = 0.0; // share of compared pixels (0-100) allowed over threshold
     uint64_t allowed_pixels = 0;
     double hard = std::numeric_limits<double>::infinity();
 };
@@ -64,9 +64,9 @@ struct DiffPolicy {
 
 struct DiffVerdict {
     DiffCode code = DiffCode::pass;
-    std::string reason; // one sentence for a person: what tripped, with counts; "" on a clean pass
-    uint64_t over_fail = 0;   // pixels over the fail threshold
-    uint64_t over_warn = 0;   // pixels over the warn threshold (0 when the tier is off)
+    std::string reason;     // one sentence for a person: what tripped, with counts; "" on a clean pass
+    uint64_t over_fail = 0; // pixels over the fail threshold
+    uint64_t over_warn = 0; // pixels over the warn threshold (0 when the tier is off)
 };
 
 // Requires metrics computed with policy.count_thresholds().

@@ -35,9 +35,9 @@ enum class ExrType { half, float32 };
 
 // How write_image stores an image.
 struct ImageWriteOptions {
-    bool srgb = false;          // PNG from an ImageF: encode sRGB (8 and 16 bit); EXR and PFM are linear always
-    int png_depth = 8;          // 8 or 16 bits per channel, RGBA
-    int png_compression = 6;    // zlib level 0-9; the bytes are deterministic for a given level
+    bool srgb = false;       // PNG from an ImageF: encode sRGB (8 and 16 bit); EXR and PFM are linear always
+    int png_depth = 8;       // 8 or 16 bits per channel, RGBA
+    int png_compression = 6; // zlib level 0-9; the bytes are deterministic for a given level
     ExrType exr_type = ExrType::half;
     // The colour is premultiplied by alpha (a render with a transparent background, whose MSAA
     // edges blend with (0,0,0,0)). PNG stores straight alpha, so PNG output divides it out; EXR

@@ -34,10 +34,10 @@ inline constexpr double threshold_slack = 1e-4;
 inline bool exceeds(double d, double t) { return d > t * (1.0 + threshold_slack); }
 
 struct MetricOptions {
-    int channels = 4;                        // 3 (RGB) or 4 (RGBA) channels take part
+    int channels = 4;                           // 3 (RGB) or 4 (RGBA) channels take part
     const std::vector<uint8_t>* mask = nullptr; // width*height, 1 = excluded; nullptr: none excluded
-    int threads = 0;                         // 0: hardware concurrency; the result is the same for any
-    bool ssim = true;                        // SSIM costs about as much as everything else together
+    int threads = 0;                            // 0: hardware concurrency; the result is the same for any
+    bool ssim = true;                           // SSIM costs about as much as everything else together
     // Extra thresholds to count pixels over (Metrics::over_counts, same order). A pixel counts once
     // however many of its channels exceed.
     std::vector<double> count_thresholds;

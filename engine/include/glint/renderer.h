@@ -20,8 +20,8 @@ namespace glint {
 
 struct RendererOptions {
     DeviceOptions device;
-    bool pipeline_cache = true;            // persist VkPipelineCache (not on lavapipe: see pipeline.h)
-    std::filesystem::path cache_dir;       // empty: vk::default_cache_dir()
+    bool pipeline_cache = true;      // persist VkPipelineCache (not on lavapipe: see pipeline.h)
+    std::filesystem::path cache_dir; // empty: vk::default_cache_dir()
     // Render in tiles of at most this many pixels a side (rounded down to a multiple of 64, at
     // least 64), each into small targets, read back into the one image: less device memory, and
     // the untiled frame's bytes except a few values per 10^5 that move by 1/255 (lavapipe's
@@ -31,10 +31,10 @@ struct RendererOptions {
 };
 
 struct FrameStats {
-    double prepare_ms = 0;   // scene upload and pipeline lookup/creation
-    double draw_ms = 0;      // record, submit, wait for the GPU, readback copy into the Image
+    double prepare_ms = 0; // scene upload and pipeline lookup/creation
+    double draw_ms = 0;    // record, submit, wait for the GPU, readback copy into the Image
     uint32_t triangles = 0;
-    uint32_t lights = 0;     // punctual lights after area expansion
+    uint32_t lights = 0;           // punctual lights after area expansion
     bool pipeline_created = false; // this prepare built a new pipeline (else it came from the cache)
     uint32_t light_rects = 1;      // draws the image is split into by light culling (1: none)
     uint32_t tiles = 1;            // render passes the image was drawn in (1: untiled)

@@ -14,8 +14,8 @@
 namespace glint {
 
 enum class ErrorKind {
-    input,    // the user's input is wrong: bad file, field, flag (CLI exit 2; 65 or 64 when comparing)
-    runtime,  // the environment failed: no device, I/O error (CLI exit code 70; 73 for an output)
+    input,   // the user's input is wrong: bad file, field, flag (CLI exit 2; 65 or 64 when comparing)
+    runtime, // the environment failed: no device, I/O error (CLI exit code 70; 73 for an output)
 };
 
 // Where a failure comes from, for a program that reacts to it (retry on another device, report a
@@ -46,11 +46,16 @@ inline Error runtime_error(std::string message, ErrorDomain domain = ErrorDomain
 // The domain's name, e.g. "scene" (for logs and JSON).
 inline const char* to_string(ErrorDomain domain) {
     switch (domain) {
-    case ErrorDomain::input_file: return "input-file";
-    case ErrorDomain::scene: return "scene";
-    case ErrorDomain::device: return "device";
-    case ErrorDomain::vulkan: return "vulkan";
-    case ErrorDomain::io: return "io";
+    case ErrorDomain::input_file:
+        return "input-file";
+    case ErrorDomain::scene:
+        return "scene";
+    case ErrorDomain::device:
+        return "device";
+    case ErrorDomain::vulkan:
+        return "vulkan";
+    case ErrorDomain::io:
+        return "io";
     }
     return "?";
 }
@@ -64,15 +69,27 @@ public:
     bool ok() const { return v_.index() == 0; }
     explicit operator bool() const { return ok(); }
 
-    T& value() & { assert(ok()); return std::get<0>(v_); }
-    const T& value() const& { assert(ok()); return std::get<0>(v_); }
-    T&& value() && { assert(ok()); return std::get<0>(std::move(v_)); }
+    T& value() & {
+        assert(ok());
+        return std::get<0>(v_);
+    }
+    const T& value() const& {
+        assert(ok());
+        return std::get<0>(v_);
+    }
+    T&& value() && {
+        assert(ok());
+        return std::get<0>(std::move(v_));
+    }
     T* operator->() { return &value(); }
     const T* operator->() const { return &value(); }
     T& operator*() & { return value(); }
     const T& operator*() const& { return value(); }
 
-    const Error& error() const { assert(!ok()); return std::get<1>(v_); }
+    const Error& error() const {
+        assert(!ok());
+        return std::get<1>(v_);
+    }
 
 private:
     std::variant<T, Error> v_;

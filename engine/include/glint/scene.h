@@ -23,8 +23,8 @@ using glm::dvec2;
 using glm::dvec3;
 
 enum class Shading : uint8_t { flat, gouraud, phong };
-enum class SpecularModel : uint8_t { phong, blinn };   // (R.V)^n or (N.H)^n
-enum class Viewer : uint8_t { local, infinite };        // true V per point, or V = +Z in eye space
+enum class SpecularModel : uint8_t { phong, blinn }; // (R.V)^n or (N.H)^n
+enum class Viewer : uint8_t { local, infinite };     // true V per point, or V = +Z in eye space
 enum class FlatConvention : uint8_t { centroid, provoking };
 enum class Compat : uint8_t { none, gl };
 // The operator between the shaded colour and the display (shaders/tone_map.glsl has the formulas).
@@ -69,9 +69,9 @@ struct RenderSettings {
     // (not for HDR float images: Renderer::render_hdr), then the sRGB encode when srgb. 0 EV and
     // none leave every image as it was. A model file with KHR_lights_punctual lights gets
     // khr_pbr_neutral (io/model_scene.h); a scene file gets these defaults.
-    double exposure = 0.0;            // EV, in [-32, 32]
+    double exposure = 0.0; // EV, in [-32, 32]
     ToneMap tone_map = ToneMap::none;
-    int area_samples = 0;             // > 0 overrides every area light's sample count
+    int area_samples = 0; // > 0 overrides every area light's sample count
     // Phong only. Per screen tile, skip the lights whose contribution there is exactly zero (spot
     // cones, glTF ranges): the image stays byte-identical, frames get cheaper where lights are
     // local. light_cutoff > 0 (in 1/255 of linear colour) also skips, per tile, the weakest lights
@@ -91,8 +91,8 @@ enum class TextureWrap : uint8_t { repeat, clamp_to_edge, mirrored_repeat };
 struct Sampler {
     TextureFilter mag = TextureFilter::linear;
     TextureFilter min = TextureFilter::linear;
-    bool mipmaps = true;                          // the min filter reads mip levels
-    TextureFilter mip = TextureFilter::linear;    // between levels (with mipmaps)
+    bool mipmaps = true;                       // the min filter reads mip levels
+    TextureFilter mip = TextureFilter::linear; // between levels (with mipmaps)
     TextureWrap wrap_s = TextureWrap::repeat;
     TextureWrap wrap_t = TextureWrap::repeat;
 };
@@ -133,13 +133,13 @@ struct Material {
     dvec3 ka{0.8};
     dvec3 kd{0.8};
     dvec3 ks{0.0};
-    dvec3 ke{0.0};     // emission, added as is
+    dvec3 ke{0.0}; // emission, added as is
     double shininess = 32;
     std::optional<TextureRef> base_color_texture; // multiplies ka and kd (rgb), alpha (a)
     std::optional<TextureRef> emissive_texture;   // multiplies ke
     double alpha = 1.0;                           // glTF baseColorFactor.a
     AlphaMode alpha_mode = AlphaMode::opaque;
-    double alpha_cutoff = 0.5;                    // mask only
+    double alpha_cutoff = 0.5; // mask only
     // Unset: the scene's rule (no culling; render.two_sided flips back-face normals). false: back
     // faces are culled (glTF's default); true: drawn, lit with the normal flipped (two-sided).
     // render.two_sided = true makes every material two-sided.
@@ -160,8 +160,8 @@ struct Light {
     dvec3 diffuse{1.0};
     dvec3 specular{1.0};
 
-    dvec3 position{0, 0, 0};   // point, spot
-    dvec3 direction{0, -1, 0}; // directional: the way the light travels; spot: cone axis
+    dvec3 position{0, 0, 0};    // point, spot
+    dvec3 direction{0, -1, 0};  // directional: the way the light travels; spot: cone axis
     dvec3 attenuation{1, 0, 0}; // a, b, c of 1/(a + bD + cD^2); point, spot, area samples
     double range = 0;           // > 0: glTF range window clamp(1-(D/range)^4,0,1)^2; 0: none
 
@@ -174,8 +174,8 @@ struct Light {
     // Area lights: N point samples that share the light's colours equally.
     AreaShape area_shape = AreaShape::rect;
     dvec3 center{0, 0, 0};
-    dvec3 u{1, 0, 0}; // rect: full edge vector; disk: radius vector; line: full segment vector
-    dvec3 v{0, 0, 1}; // rect: full edge vector; disk: second radius vector; line: unused
+    dvec3 u{1, 0, 0};  // rect: full edge vector; disk: radius vector; line: full segment vector
+    dvec3 v{0, 0, 1};  // rect: full edge vector; disk: second radius vector; line: unused
     int samples_u = 4; // line: the sample count; disk and low-discrepancy: samples_u*samples_v
     int samples_v = 4; // (4x4: a scene file's default for a rect)
     SamplePattern pattern = SamplePattern::grid;
@@ -186,10 +186,10 @@ struct Light {
 // at its centroid.
 struct Mesh {
     std::vector<dvec3> positions;
-    std::vector<dvec3> normals;  // empty, or one per position
-    std::vector<dvec3> colors;   // empty, or one per position (glTF COLOR_0): multiplies ka and kd
-    std::vector<dvec2> uv0;      // empty, or one per position (glTF TEXCOORD_0)
-    std::vector<dvec2> uv1;      // empty, or one per position (glTF TEXCOORD_1)
+    std::vector<dvec3> normals;            // empty, or one per position
+    std::vector<dvec3> colors;             // empty, or one per position (glTF COLOR_0): multiplies ka and kd
+    std::vector<dvec2> uv0;                // empty, or one per position (glTF TEXCOORD_0)
+    std::vector<dvec2> uv1;                // empty, or one per position (glTF TEXCOORD_1)
     std::vector<uint32_t> face_offsets{0}; // face f uses face_indices[face_offsets[f] .. face_offsets[f+1])
     std::vector<uint32_t> face_indices;
 
@@ -201,21 +201,58 @@ struct Mesh {
 
 // Primitives. Tessellation parameters live in the shape so a sweep can vary them; the analytic
 // description lets the ground-truth renderer intersect the exact surface.
-struct SphereShape { double radius = 1; int segments = 32; int rings = 16; };
-struct IcosphereShape { double radius = 1; int subdivisions = 2; };
-struct PlaneShape { double size = 2; int subdivisions = 1; };   // in XZ, normal +Y, centred
-struct CubeShape { double size = 1; int subdivisions = 1; };    // 6 quad faces per subdivision
-struct CylinderShape { double radius = 0.5; double height = 1; int segments = 32; bool caps = true; };
-struct TorusShape { double major_radius = 1; double minor_radius = 0.25; int segments = 48; int rings = 24; };
-struct TeapotShape { double size = 1; int tessellation = 8; };  // per Bezier patch edge
+struct SphereShape {
+    double radius = 1;
+    int segments = 32;
+    int rings = 16;
+};
+struct IcosphereShape {
+    double radius = 1;
+    int subdivisions = 2;
+};
+struct PlaneShape {
+    double size = 2;
+    int subdivisions = 1;
+}; // in XZ, normal +Y, centred
+struct CubeShape {
+    double size = 1;
+    int subdivisions = 1;
+}; // 6 quad faces per subdivision
+struct CylinderShape {
+    double radius = 0.5;
+    double height = 1;
+    int segments = 32;
+    bool caps = true;
+};
+struct TorusShape {
+    double major_radius = 1;
+    double minor_radius = 0.25;
+    int segments = 48;
+    int rings = 24;
+};
+struct TeapotShape {
+    double size = 1;
+    int tessellation = 8;
+}; // per Bezier patch edge
 // A zig-zag strip in XY along +X: `folds` ridges; every averaged normal at a fold points +Z
 // (the end vertices keep their one face's normal; see primitives.h).
-struct ZigzagShape { double width = 4; double depth = 1; double amplitude = 0.5; int folds = 8; };
-struct DiskShape { double radius = 1; int segments = 32; };     // in XZ, normal +Y
-struct MeshShape { std::shared_ptr<const Mesh> mesh; std::string source; };
+struct ZigzagShape {
+    double width = 4;
+    double depth = 1;
+    double amplitude = 0.5;
+    int folds = 8;
+};
+struct DiskShape {
+    double radius = 1;
+    int segments = 32;
+}; // in XZ, normal +Y
+struct MeshShape {
+    std::shared_ptr<const Mesh> mesh;
+    std::string source;
+};
 
-using Shape = std::variant<SphereShape, IcosphereShape, PlaneShape, CubeShape, CylinderShape,
-                           TorusShape, TeapotShape, ZigzagShape, DiskShape, MeshShape>;
+using Shape = std::variant<SphereShape, IcosphereShape, PlaneShape, CubeShape, CylinderShape, TorusShape, TeapotShape,
+                           ZigzagShape, DiskShape, MeshShape>;
 
 enum class NormalMode : uint8_t {
     automatic, // the shape's own normals (analytic for primitives, file normals for meshes);
@@ -237,10 +274,10 @@ struct Object {
 };
 
 struct Scene {
-    std::filesystem::path source;   // file it came from (for messages); may be empty
+    std::filesystem::path source; // file it came from (for messages); may be empty
     Camera camera;
     RenderSettings render;
-    dvec3 global_ambient{0.05};     // a scene file's default (0.2 with --compat gl)
+    dvec3 global_ambient{0.05};      // a scene file's default (0.2 with --compat gl)
     std::vector<Material> materials; // never empty after loading (a default material is added)
     std::vector<Object> objects;
     std::vector<Light> lights;

@@ -37,6 +37,34 @@ bool is_scene_file(const fs::path& p) {
 // file the CLI loads would then be refused at render time: every scene and model in scenes/ and
 // tests/data (glTF punctual lights included) loads and validates, and every hostile file either is
 // refused by its loader or validates too.
+// The camera flags' request, through the public options: an override lands as given, framing
+// keeps the view direction, and an impossible camera is an input error.
+TEST(PublicApi, LoadSceneFileTakesACameraRequest) {
+    const fs::path box = test::source_path("tests/data/gltf/BoxTextured/BoxTextured.gltf");
+    SceneFileOptions o;
+    o.camera.eye = dvec3(3, 2, 4);
+    o.camera.target = dvec3(0, 0, 0);
+    auto placed = load_scene_file(box, o);
+    ASSERT_TRUE(placed.ok()) << placed.error().message;
+    EXPECT_EQ(placed->camera.eye, dvec3(3, 2, 4));
+    EXPECT_EQ(placed->camera.target, dvec3(0, 0, 0));
+
+    SceneFileOptions framed = o;
+    framed.camera.pick = CameraRequest::Pick::automatic;
+    auto whole = load_scene_file(box, framed);
+    ASSERT_TRUE(whole.ok()) << whole.error().message;
+    const dvec3 asked = glm::normalize(dvec3(0, 0, 0) - dvec3(3, 2, 4));
+    const dvec3 got = glm::normalize(whole->camera.target - whole->camera.eye);
+    EXPECT_GT(glm::dot(asked, got), 1 - 1e-9) << "framing keeps the view direction";
+
+    SceneFileOptions bad;
+    bad.camera.eye = bad.camera.target = dvec3(1, 1, 1);
+    auto refused = load_scene_file(box, bad);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.error().kind, ErrorKind::input);
+    EXPECT_NE(refused.error().message.find("must differ"), std::string::npos) << refused.error().message;
+}
+
 TEST(PublicApi, EverySceneTheLoadersAcceptPassesValidation) {
     size_t checked = 0;
     for (const char* dir : {"scenes", "tests/data/gltf", "tests/data/obj"})

@@ -42,6 +42,7 @@ Result<Scene> load_scene_file(const std::filesystem::path& path, const SceneFile
                               std::vector<std::string>* warnings) {
     LoadOptions load;
     load.compat = options.compat;
+    load.camera = options.camera;
     return load_scene_file(path, load, warnings);
 }
 

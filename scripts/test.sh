@@ -43,11 +43,13 @@ install_missing() {
 # Test-only dependencies, installed here, not in setup.sh, because only the tests need them:
 # chromium opens the HTML reports (tests/html_report_browser_test.cpp; with its recommended fonts,
 # as the test was checked), clang 14 builds the libFuzzer targets, and python3-yaml and shellcheck
-# check the docs/ci/ recipes (tests/ci_recipes_check.py).
+# check the docs/ci/ recipes (tests/ci_recipes_check.py); assimp-testmodels holds real glTF files
+# some model tests read from /usr/share/assimp.
 install_missing recommends "the HTML report tests" chromium
 install_missing "the fuzz targets" clang-14
 install_missing "the CI recipe checks" python3-yaml shellcheck
 install_missing "the format check" clang-format-14
+install_missing "the tests on real glTF samples (2CylinderEngine, Cameras, ClearCoat)" assimp-testmodels
 
 phase "format"
 # The tree stays as .clang-format formats it (C++ only; shaders/ is GLSL).

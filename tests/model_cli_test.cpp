@@ -175,7 +175,7 @@ size_t drawn_on_border(const ImageF& img) {
 // 2CylinderEngine's own camera crops it (issue 12); --camera auto frames all of it.
 TEST_F(ModelCli, CameraAutoShowsAModelItsOwnCameraCrops) {
     const fs::path engine = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
-    if (!fs::exists(engine)) GTEST_SKIP() << engine << " is not installed (assimp-testmodels)";
+    ASSERT_TRUE(fs::exists(engine)) << engine << " is missing: install assimp-testmodels (scripts/test.sh does)";
     fs::path own = dir / "own.png", framed = dir / "auto.png";
     CliRun a = run_cli("render " + engine.string() + " -o " + own.string() + " --size 128x128");
     ASSERT_EQ(a.code, 0) << a.out;
@@ -193,7 +193,7 @@ TEST_F(ModelCli, CameraAutoShowsAModelItsOwnCameraCrops) {
 
 TEST_F(ModelCli, OrthographicCameraOfTheFileRendersOnRequest) {
     const fs::path cameras = "/usr/share/assimp/models/glTF2/cameras/Cameras.gltf";
-    if (!fs::exists(cameras)) GTEST_SKIP() << cameras << " is not installed (assimp-testmodels)";
+    ASSERT_TRUE(fs::exists(cameras)) << cameras << " is missing: install assimp-testmodels (scripts/test.sh does)";
     fs::path out = dir / "ortho.png";
     CliRun r = run_cli("render " + cameras.string() + " -o " + out.string() + " --size 64x64 --camera 1");
     EXPECT_EQ(r.code, 0) << r.out;
@@ -229,7 +229,7 @@ TEST_F(ModelCli, BadCameraFlagsExitTwoNamingTheFlag) {
 
 TEST_F(ModelCli, WarnsOnceNamingTheExtensionsItDoesNotApply) {
     const fs::path clearcoat = "/usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf";
-    if (!fs::exists(clearcoat)) GTEST_SKIP() << clearcoat << " is not installed (assimp-testmodels)";
+    ASSERT_TRUE(fs::exists(clearcoat)) << clearcoat << " is missing: install assimp-testmodels (scripts/test.sh does)";
     fs::path out = dir / "clearcoat.png";
     CliRun r = run_cli("render " + clearcoat.string() + " -o " + out.string() + " --size 32x32");
     EXPECT_EQ(r.code, 0) << r.out;

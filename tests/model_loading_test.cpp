@@ -391,7 +391,7 @@ TEST(ModelLoading, SparseAccessorsMoveTheVerticesTheyName) {
 // ClearCoat-glTF uses KHR_materials_clearcoat, which glint does not apply: one warning names it.
 TEST(ModelLoading, ExtensionsItDoesNotApplyAreNamedInOneWarning) {
     fs::path clearcoat = "/usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf";
-    if (!fs::exists(clearcoat)) GTEST_SKIP() << clearcoat << " is not installed (assimp-testmodels)";
+    ASSERT_TRUE(fs::exists(clearcoat)) << clearcoat << " is missing: install assimp-testmodels (scripts/test.sh does)";
     Model m = load_ok(clearcoat);
     int named = 0;
     for (const std::string& w : m.warnings)

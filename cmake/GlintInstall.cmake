@@ -21,7 +21,7 @@ install(TARGETS glint EXPORT glintTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LI
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl ${PROJECT_SOURCE_DIR}/shaders/glint_shared.h
-              ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl
+              ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl ${PROJECT_SOURCE_DIR}/shaders/shadow.glsl
         DESTINATION ${GLINT_INSTALL_SHADERDIR})
 if(TARGET glint_cli)
   install(TARGETS glint_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,10 +5,12 @@ glint_add_shaders(TARGET glint_shaders
     flat.vert.glsl flat.frag.glsl
     gouraud.vert.glsl gouraud.frag.glsl
     phong.vert.glsl phong.frag.glsl
+    shadow.vert.glsl
     lighting_test.comp.glsl tone_map_test.comp.glsl
   INCLUDES
     ${CMAKE_CURRENT_SOURCE_DIR}/glint_shared.h
     ${CMAKE_CURRENT_SOURCE_DIR}/lighting.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/shadow.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/tone_map.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/output_transform.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/shade_scene.glsl

@@ -39,14 +39,22 @@ struct GlintLight {
     vec4 attenuation; // a, b, c of 1/(a + bD + cD^2); w = range (0: no range window)
     vec4 spot;        // x = cos(cutoff) (-1: no cone), y = exponent,
                       // z = smooth ramp scale, w = form; smooth: factor = clamp(cd*z + offset)^2
-    vec4 spot2;       // x = smooth ramp offset; yzw unused
+    vec4 spot2;       // x = smooth ramp offset; y = first shadow layer (< 0: casts no shadow),
+                      // z = its shadow layers (1, or 6 for a cube); w unused
+};
+
+// One layer of the shadow-map array (shadow.glsl; engine/model/shadow_maps.h).
+struct GlintShadowLayer {
+    mat4 view_proj; // world -> the layer's clip space; texel (0,0) at clip (-1,-1)
+    vec4 params;    // x = near, y = far (along the layer's axis), z = texel scale, w = 1: orthographic
+    vec4 eye;       // xyz: a perspective layer's eye (a cube's faces share it); w unused
 };
 
 struct GlintMaterial {
-    vec4 ka;        // rgb; a unused
-    vec4 kd;        // rgb
-    vec4 ks;        // rgb
-    vec4 ke;        // rgb emission; a = shininess n
+    vec4 ka; // rgb; a unused
+    vec4 kd; // rgb
+    vec4 ks; // rgb
+    vec4 ke; // rgb emission; a = shininess n
 };
 
 // A material's surface inputs (glTF textures, alpha mask, sidedness), read only by the variants
@@ -57,31 +65,38 @@ struct GlintSurface {
     vec4 base_v;     // v' = dot(xyz, (u, v, 1)); base_v.w = texcoord set (0 or 1); base_u.w unused
     vec4 emissive_u; // the same for the emissive texture
     vec4 emissive_v;
-    vec4 flags;      // x = alpha factor, y = alpha cutoff (< 0: no mask), z = GLINT_SIDES_*; w unused
+    vec4 flags; // x = alpha factor, y = alpha cutoff (< 0: no mask), z = GLINT_SIDES_*; w unused
 };
 
 // GlintSurface.flags.z: how a material treats back faces.
-GLINT_CONST float GLINT_SIDES_SCENE = 0.0;      // as the scene says (drawn; flipped when two-sided)
-GLINT_CONST float GLINT_SIDES_CULL = 1.0;       // glTF doubleSided = false: back faces discarded
-GLINT_CONST float GLINT_SIDES_TWO_SIDED = 2.0;  // glTF doubleSided = true: drawn, normal flipped
+GLINT_CONST float GLINT_SIDES_SCENE = 0.0;     // as the scene says (drawn; flipped when two-sided)
+GLINT_CONST float GLINT_SIDES_CULL = 1.0;      // glTF doubleSided = false: back faces discarded
+GLINT_CONST float GLINT_SIDES_TWO_SIDED = 2.0; // glTF doubleSided = true: drawn, normal flipped
 
 // Per-frame constants (push constants, 128 bytes at most on every device).
 struct GlintFrame {
-    mat4 view_proj;     // world -> clip
-    vec4 eye;           // xyz world eye position (local viewer)
-    vec4 view_dir;      // xyz unit vector toward the viewer for the infinite viewer (eye +Z in world)
-    vec4 global_ambient;// rgb Ia_global; a unused
+    mat4 view_proj;      // world -> clip
+    vec4 eye;            // xyz world eye position (local viewer)
+    vec4 view_dir;       // xyz unit vector toward the viewer for the infinite viewer (eye +Z in world)
+    vec4 global_ambient; // rgb Ia_global; a unused
+    vec4 shadow;         // x = bias, y = slope bias (texels), z = map resolution; w unused
 };
+
+// GLINT_SC_SHADOW_FILTER: 0 compiles no shadow code at all (a scene without shadows).
+GLINT_CONST uint GLINT_SHADOW_OFF = 0u;
+GLINT_CONST uint GLINT_SHADOW_NONE = 1u;   // one texel
+GLINT_CONST uint GLINT_SHADOW_PCF = 2u;    // 3x3 box
+GLINT_CONST uint GLINT_SHADOW_SMOOTH = 3u; // 4x4 tent
 
 // Specialization constant ids (the variant's counts and switches; see render/variant_key.h).
 GLINT_CONST uint GLINT_SC_DIRECTIONAL_COUNT = 0u;
-GLINT_CONST uint GLINT_SC_POINT_COUNT = 1u;   // point lights and area samples
+GLINT_CONST uint GLINT_SC_POINT_COUNT = 1u; // point lights and area samples
 GLINT_CONST uint GLINT_SC_SPOT_COUNT = 2u;
-GLINT_CONST uint GLINT_SC_BLINN = 3u;         // 1: (N.H)^n, 0: (R.V)^n
+GLINT_CONST uint GLINT_SC_BLINN = 3u; // 1: (N.H)^n, 0: (R.V)^n
 GLINT_CONST uint GLINT_SC_INFINITE_VIEWER = 4u;
 GLINT_CONST uint GLINT_SC_TWO_SIDED = 5u;
-GLINT_CONST uint GLINT_SC_SPECULAR = 6u;      // 0 drops the specular term (textbook Gouraud)
-GLINT_CONST uint GLINT_SC_CLAMP_VERTEX = 7u;  // 1: clamp per-vertex colours (GL) before interpolation
+GLINT_CONST uint GLINT_SC_SPECULAR = 6u;     // 0 drops the specular term (textbook Gouraud)
+GLINT_CONST uint GLINT_SC_CLAMP_VERTEX = 7u; // 1: clamp per-vertex colours (GL) before interpolation
 // Where the lights live and what each of the first 32 is, so that the unrolled loops read them as
 // constants and drop the branches a light does not take (llvmpipe runs both sides of every branch
 // under a mask, and loads a storage buffer lane by lane; a uniform buffer at a constant offset is
@@ -95,12 +110,14 @@ GLINT_CONST uint GLINT_SC_TINTED = 12u;           // 1: vertex colours tint ka a
 // of that code runs (the texture and surface bindings are still declared, and bound to defaults).
 // Sides that all drawn materials share are pipeline state (culling, GLINT_SC_TWO_SIDED).
 GLINT_CONST uint GLINT_SC_SURFACE = 13u;
-GLINT_CONST uint GLINT_SC_MASKED_LIGHTS = 32u;    // lights past this index are classified at run time
+GLINT_CONST uint GLINT_SC_SHADOW_FILTER = 14u; // GLINT_SHADOW_*
+GLINT_CONST uint GLINT_SC_SHADOW_MASK = 15u;   // bit i: light i casts a shadow (i < 32)
+GLINT_CONST uint GLINT_SC_MASKED_LIGHTS = 32u; // lights past this index are classified at run time
 // The output transform (shaders/output_transform.glsl): exposure, tone map, then the clamp to
 // [0,1] unless the target keeps HDR values. Ids from 16 up, apart from the scene's switches above.
-GLINT_CONST uint GLINT_SC_TONE_MAP = 16u;         // GLINT_TONE_MAP_*
-GLINT_CONST uint GLINT_SC_EXPOSURE_SCALE = 17u;   // float 2^EV, multiplies the colour first (1: 0 EV)
-GLINT_CONST uint GLINT_SC_HDR = 18u;              // 1: no clamp (float target for EXR/PFM), 0: clamp to [0,1]
+GLINT_CONST uint GLINT_SC_TONE_MAP = 16u;       // GLINT_TONE_MAP_*
+GLINT_CONST uint GLINT_SC_EXPOSURE_SCALE = 17u; // float 2^EV, multiplies the colour first (1: 0 EV)
+GLINT_CONST uint GLINT_SC_HDR = 18u;            // 1: no clamp (float target for EXR/PFM), 0: clamp to [0,1]
 
 // Tone map operators (shaders/tone_map.glsl, engine/model/tone_map.h).
 GLINT_CONST uint GLINT_TONE_MAP_NONE = 0u;            // identity
@@ -112,6 +129,8 @@ GLINT_CONST uint GLINT_BINDING_LIGHTS = 0u;
 GLINT_CONST uint GLINT_BINDING_MATERIALS = 1u;
 GLINT_CONST uint GLINT_BINDING_LIGHTS_UNIFORM = 2u; // the same lights as a uniform buffer, when they fit
 GLINT_CONST uint GLINT_BINDING_SURFACES = 3u;       // GlintSurface per material
+GLINT_CONST uint GLINT_BINDING_SHADOW_MAPS = 4u;    // sampler2DArray of depths (1x1 without shadows)
+GLINT_CONST uint GLINT_BINDING_SHADOW_LAYERS = 5u;  // GlintShadowLayer per layer
 // Set 1: the textures of the material a draw draws (combined image samplers).
 GLINT_CONST uint GLINT_SET_TEXTURES = 1u;
 GLINT_CONST uint GLINT_BINDING_BASE_TEXTURE = 0u;

@@ -39,8 +39,10 @@ float glint_spot_factor(GlintLight light, float cd) {
 // (light.attenuation.w > 0) and smooth_spot (light.spot.w == GLINT_SPOT_SMOOTH). A caller that
 // knows them at compile time (glint's own shaders, through specialisation constants) lets the
 // compiler drop the branches the light never takes; the result is glint_light()'s, bit for bit.
-vec3 glint_light_form(GlintLight light, uint kind, bool has_range, bool smooth_spot, GlintMaterial m, vec3 P,
-                      vec3 N, vec3 V, bool blinn, bool specular) {
+// `visibility` (shadows: 1 lit, 0 in shadow; shadow.glsl) scales the diffuse and specular terms,
+// not the light's ambient one.
+vec3 glint_light_form_visible(GlintLight light, uint kind, bool has_range, bool smooth_spot, GlintMaterial m, vec3 P,
+                              vec3 N, vec3 V, bool blinn, bool specular, float visibility) {
     vec3 L;
     float scale = 1.0; // f_att * spot
     if (kind == GLINT_LIGHT_DIRECTIONAL) {
@@ -60,7 +62,7 @@ vec3 glint_light_form(GlintLight light, uint kind, bool has_range, bool smooth_s
         if (kind == GLINT_LIGHT_SPOT) scale *= glint_spot_factor_form(light, dot(-L, light.direction.xyz), smooth_spot);
     }
     float ndl = dot(N, L);
-    vec3 c = m.ka.rgb * light.ambient.rgb + m.kd.rgb * light.diffuse.rgb * max(ndl, 0.0);
+    vec3 c = m.ka.rgb * light.ambient.rgb + visibility * (m.kd.rgb * light.diffuse.rgb * max(ndl, 0.0));
     if (specular && ndl > 0.0) {
         float s;
         if (blinn) {
@@ -70,9 +72,22 @@ vec3 glint_light_form(GlintLight light, uint kind, bool has_range, bool smooth_s
         } else {
             s = dot(reflect(-L, N), V);
         }
-        c += m.ks.rgb * light.specular.rgb * glint_pow(s, m.ke.a);
+        c += visibility * (m.ks.rgb * light.specular.rgb * glint_pow(s, m.ke.a));
     }
     return scale * c;
+}
+
+vec3 glint_light_form(GlintLight light, uint kind, bool has_range, bool smooth_spot, GlintMaterial m, vec3 P,
+                      vec3 N, vec3 V, bool blinn, bool specular) {
+    return glint_light_form_visible(light, kind, has_range, smooth_spot, m, P, N, V, blinn, specular, 1.0);
+}
+
+// Unit L from P toward the light, as glint_light_form computes it.
+vec3 glint_light_vector(GlintLight light, uint kind, vec3 P, vec3 N) {
+    if (kind == GLINT_LIGHT_DIRECTIONAL) return -light.direction.xyz;
+    vec3 d = light.position.xyz - P;
+    float D = length(d);
+    return D > GLINT_MIN_LIGHT_DISTANCE ? d / D : N;
 }
 
 // Contribution I_l of one light. kind is GLINT_LIGHT_*; blinn picks (N.H)^n; specular = false

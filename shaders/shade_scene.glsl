@@ -16,6 +16,7 @@
 #extension GL_EXT_control_flow_attributes : require
 
 #include "lighting.glsl"
+#include "shadow.glsl"
 
 layout(constant_id = GLINT_SC_DIRECTIONAL_COUNT) const uint DIRECTIONAL_COUNT = 0u;
 layout(constant_id = GLINT_SC_POINT_COUNT) const uint POINT_COUNT = 0u;
@@ -31,6 +32,8 @@ layout(constant_id = GLINT_SC_RANGE_MASK) const uint RANGE_MASK = 0u;
 layout(constant_id = GLINT_SC_SMOOTH_MASK) const uint SMOOTH_MASK = 0u;
 layout(constant_id = GLINT_SC_TINTED) const bool TINTED = true;
 layout(constant_id = GLINT_SC_SURFACE) const bool SURFACE = false;
+layout(constant_id = GLINT_SC_SHADOW_FILTER) const uint SHADOW_FILTER = GLINT_SHADOW_OFF;
+layout(constant_id = GLINT_SC_SHADOW_MASK) const uint SHADOW_MASK = 0u;
 
 layout(set = 0, binding = GLINT_BINDING_LIGHTS, std430) readonly buffer Lights { GlintLight glint_lights[]; };
 layout(set = 0, binding = GLINT_BINDING_LIGHTS_UNIFORM, std140) uniform LightsUniform {
@@ -40,6 +43,10 @@ layout(set = 0, binding = GLINT_BINDING_MATERIALS, std430) readonly buffer Mater
 layout(set = 0, binding = GLINT_BINDING_SURFACES, std430) readonly buffer Surfaces { GlintSurface glint_surfaces[]; };
 layout(set = GLINT_SET_TEXTURES, binding = GLINT_BINDING_BASE_TEXTURE) uniform sampler2D glint_base_texture;
 layout(set = GLINT_SET_TEXTURES, binding = GLINT_BINDING_EMISSIVE_TEXTURE) uniform sampler2D glint_emissive_texture;
+layout(set = 0, binding = GLINT_BINDING_SHADOW_MAPS) uniform sampler2DArray glint_shadow_maps;
+layout(set = 0, binding = GLINT_BINDING_SHADOW_LAYERS, std430) readonly buffer ShadowLayers {
+    GlintShadowLayer glint_shadow_layers[];
+};
 layout(push_constant, std430) uniform Frame { GlintFrame frame; };
 
 const uint GLINT_LIGHT_COUNT = DIRECTIONAL_COUNT + POINT_COUNT + SPOT_COUNT;
@@ -67,7 +74,18 @@ vec3 glint_scene_light(uint i, uint kind, GlintMaterial m, vec3 P, vec3 N, vec3 
     uint bit = 1u << (i & 31u);
     bool has_range = masked ? (RANGE_MASK & bit) != 0u : l.attenuation.w > 0.0;
     bool smooth_spot = masked ? (SMOOTH_MASK & bit) != 0u : l.spot.w == GLINT_SPOT_SMOOTH;
-    return glint_light_form(l, kind, has_range, smooth_spot, m, P, N, V, BLINN, SPECULAR);
+    float visibility = 1.0;
+    if (SHADOW_FILTER != GLINT_SHADOW_OFF && (masked ? (SHADOW_MASK & bit) != 0u : l.spot2.y >= 0.0)) {
+        // Only where the light faces the point: elsewhere it adds its ambient term alone.
+        vec3 L = glint_light_vector(l, kind, P, N);
+        if (dot(N, L) > 0.0) {
+            uint layer = glint_shadow_layer(uint(l.spot2.y), uint(l.spot2.z), P,
+                                            glint_shadow_layers[uint(l.spot2.y)].eye.xyz);
+            visibility = glint_shadow_visibility(glint_shadow_maps, glint_shadow_layers[layer], layer, P, N, L,
+                                                 frame.shadow, SHADOW_FILTER);
+        }
+    }
+    return glint_light_form_visible(l, kind, has_range, smooth_spot, m, P, N, V, BLINN, SPECULAR, visibility);
 }
 
 // I = Ke + Ka*Ia_global + sum over the scene's lights in stored order, unclamped. One loop per

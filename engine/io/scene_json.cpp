@@ -160,6 +160,26 @@ void parse_image(const Json& j, RenderSettings& render) {
     r.finish();
 }
 
+// render.shadows: true or false (every light casts, or only those that say so), or the settings.
+void parse_shadows(const Json& j, const std::string& path, ShadowSettings& s) {
+    if (j.is_boolean()) {
+        s.all = json_io::read_bool(j, path);
+        return;
+    }
+    ObjectReader r(j, path, "shadow settings (true, false, or an object)");
+    s.all = r.boolean("all").value_or(true);
+    if (auto v = r.integer("resolution", kMinShadowResolution, kMaxShadowResolution)) s.resolution = *v;
+    if (auto v = r.number("bias", {0, kMaxShadowBias})) s.bias = *v;
+    if (auto v = r.number("slope_bias", {0, kMaxShadowBias})) s.slope_bias = *v;
+    if (auto v = r.enumeration<ShadowFilter>(
+            "filter", {{"none", ShadowFilter::none}, {"pcf", ShadowFilter::pcf}, {"smooth", ShadowFilter::smooth}}))
+        s.filter = *v;
+    if (auto v = r.enumeration<AreaShadows>("area",
+                                            {{"per_sample", AreaShadows::per_sample}, {"shared", AreaShadows::shared}}))
+        s.area = *v;
+    r.finish();
+}
+
 // Fills `render` from the file and the mode's defaults; `j` may be null (no "render" section).
 void parse_render(const Json* j, RenderSettings& render, const SceneDefaults& defaults) {
     render.viewer = defaults.viewer;
@@ -195,6 +215,7 @@ void parse_render(const Json* j, RenderSettings& render, const SceneDefaults& de
     if (auto v = r.enumeration<ToneMap>("tone_map", tone_map_names)) render.tone_map = *v;
     if (auto v = r.boolean("light_culling")) render.light_culling = *v;
     if (auto v = r.number("light_cutoff", {0, 255})) render.light_cutoff = *v;
+    if (const Json* v = r.get("shadows")) parse_shadows(*v, r.path_of("shadows"), render.shadows);
     r.finish();
 }
 
@@ -861,6 +882,7 @@ Light parse_light(const Json& j, size_t index) {
         parse_attenuation(r, light);
         break;
     }
+    if (auto v = r.boolean("shadows")) light.shadows = *v;
     r.finish();
     return light;
 }

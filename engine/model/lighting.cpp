@@ -18,8 +18,15 @@ double spot_factor(const PunctualLight& light, double cd) {
     return cd >= light.cos_cutoff ? model_pow(cd, light.exponent) : 0.0;
 }
 
-dvec3 light_contribution(const PunctualLight& light, const Material& m, dvec3 P, dvec3 N, dvec3 V,
-                         ShadeOptions options) {
+dvec3 light_vector(const PunctualLight& light, dvec3 P, dvec3 N) {
+    if (light.kind == PunctualKind::directional) return -light.direction;
+    dvec3 d = light.position - P;
+    double D = glm::length(d);
+    return D > kMinLightDistance ? d / D : N;
+}
+
+dvec3 light_contribution(const PunctualLight& light, const Material& m, dvec3 P, dvec3 N, dvec3 V, ShadeOptions options,
+                         double visibility) {
     dvec3 L;
     double scale = 1.0;
     if (light.kind == PunctualKind::directional) {
@@ -39,7 +46,7 @@ dvec3 light_contribution(const PunctualLight& light, const Material& m, dvec3 P,
         if (light.kind == PunctualKind::spot) scale *= spot_factor(light, glm::dot(-L, light.direction));
     }
     double ndl = glm::dot(N, L);
-    dvec3 c = m.ka * light.ambient + m.kd * light.diffuse * std::max(ndl, 0.0);
+    dvec3 c = m.ka * light.ambient + visibility * (m.kd * light.diffuse * std::max(ndl, 0.0));
     if (options.specular && ndl > 0.0) {
         double s;
         if (options.blinn) {
@@ -49,7 +56,7 @@ dvec3 light_contribution(const PunctualLight& light, const Material& m, dvec3 P,
         } else {
             s = glm::dot(glm::reflect(-L, N), V);
         }
-        c += m.ks * light.specular * model_pow(s, m.shininess);
+        c += visibility * (m.ks * light.specular * model_pow(s, m.shininess));
     }
     return scale * c;
 }
@@ -66,7 +73,15 @@ dvec3 view_vector(dvec3 P, dvec3 N, dvec3 eye, dvec3 view_dir, bool infinite_vie
 dvec3 shade(const ShadeContext& ctx, const Material& m, dvec3 P, dvec3 N) {
     dvec3 V = view_vector(P, N, ctx.eye, ctx.view_dir, ctx.infinite_viewer);
     dvec3 c = base_term(m, ctx.global_ambient);
-    for (const PunctualLight& light : *ctx.lights) c += light_contribution(light, m, P, N, V, ctx.options);
+    const std::vector<PunctualLight>& lights = *ctx.lights;
+    for (size_t i = 0; i < lights.size(); ++i) {
+        double visibility = 1.0;
+        if (ctx.visibility) {
+            dvec3 L = light_vector(lights[i], P, N);
+            if (glm::dot(N, L) > 0.0) visibility = (*ctx.visibility)(i, P, N, L);
+        }
+        c += light_contribution(lights[i], m, P, N, V, ctx.options, visibility);
+    }
     return c;
 }
 

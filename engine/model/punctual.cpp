@@ -31,6 +31,7 @@ std::vector<PunctualLight> punctual_lights(const std::vector<Light>& lights, int
     std::vector<PunctualLight> out;
     for (const Light& light : lights) {
         PunctualLight p = base_of(light);
+        p.source = uint32_t(&light - lights.data());
         switch (light.type) {
         case LightType::directional:
             p.kind = PunctualKind::directional;

@@ -24,6 +24,7 @@ struct PunctualLight {
     double exponent = 0;
     double smooth_scale = 1; // smooth form: t = clamp(cd*scale + offset, 0, 1), factor t^2
     double smooth_offset = 0;
+    uint32_t source = 0; // index of the scene light it comes from (an area light gives several)
 };
 
 struct PunctualCounts {

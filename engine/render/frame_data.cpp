@@ -5,6 +5,7 @@
 #include "scene/camera.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace glint {
 
@@ -30,10 +31,10 @@ gpu::GlintLight pack_light(const PunctualLight& l) {
     g.attenuation = v4(l.attenuation, l.range);
     if (l.spot_form == SpotForm::smooth) {
         g.spot = gpu::vec4(-2.0f, 0.0f, float(l.smooth_scale), gpu::GLINT_SPOT_SMOOTH);
-        g.spot2 = gpu::vec4(float(l.smooth_offset), 0, 0, 0);
+        g.spot2 = gpu::vec4(float(l.smooth_offset), -1, 0, 0);
     } else {
         g.spot = gpu::vec4(float(l.cos_cutoff), float(l.exponent), 0.0f, gpu::GLINT_SPOT_GL);
-        g.spot2 = gpu::vec4(0.0f);
+        g.spot2 = gpu::vec4(0.0f, -1.0f, 0.0f, 0.0f);
     }
     return g;
 }
@@ -74,6 +75,8 @@ gpu::GlintFrame pack_frame(const Scene& scene) {
     f.eye = v4(scene.camera.eye, 1.0);
     f.view_dir = v4(infinite_view_dir(scene.camera));
     f.global_ambient = v4(scene.global_ambient);
+    const ShadowSettings& s = scene.render.shadows;
+    f.shadow = gpu::vec4(float(s.bias), float(s.slope_bias), float(s.resolution), 0.0f);
     return f;
 }
 
@@ -85,6 +88,7 @@ SceneForms light_forms(const std::vector<gpu::GlintLight>& packed, const Punctua
         // The same tests the shader makes on the packed light (glint_light in lighting.glsl).
         if (packed[i].attenuation.w > 0.0f) f.range_mask |= 1u << i;
         if (packed[i].spot.w == gpu::GLINT_SPOT_SMOOTH) f.smooth_mask |= 1u << i;
+        if (packed[i].spot2.y >= 0.0f) f.shadow_mask |= 1u << i;
     }
     return f;
 }
@@ -97,10 +101,27 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
         return input_error(scene.source.string() + ": lights: too many lights (at most " +
                            std::to_string(kMaxDirectionalLights) + " directional, " + std::to_string(kMaxPointLights) +
                            " point lights and area samples, " + std::to_string(kMaxSpotLights) + " spot)");
-    for (const PunctualLight& l : lights) d.lights.push_back(pack_light(l));
+    // Shadows: the layers each casting light reads (model/shadow_maps.h), around every surface.
+    if (scene_has_shadows(scene)) {
+        dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+        for (const dvec3& p : w.positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        d.shadows = plan_shadows(scene, lights, lo, hi);
+    }
+    for (size_t i = 0; i < lights.size(); ++i) {
+        gpu::GlintLight g = pack_light(lights[i]);
+        if (i < d.shadows.casters.size() && d.shadows.casters[i].first_layer >= 0) {
+            g.spot2.y = float(d.shadows.casters[i].first_layer);
+            g.spot2.z = float(d.shadows.casters[i].layers);
+        }
+        d.lights.push_back(g);
+    }
     d.forms = light_forms(d.lights, counts,
                           std::any_of(w.tints.begin(), w.tints.end(), [](dvec3 t) { return t != dvec3(1.0); }));
     d.punctual = std::move(lights);
+    if (!d.shadows.empty()) d.forms.shadow_filter = uint32_t(scene.render.shadows.filter) + 1u;
     for (const Material& m : scene.materials) {
         d.materials.push_back(pack_material(m));
         d.surfaces.push_back(pack_surface(m));

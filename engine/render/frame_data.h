@@ -3,6 +3,7 @@
 #pragma once
 
 #include "model/punctual.h"
+#include "model/shadow_maps.h"
 #include "render/gpu_types.h"
 #include "render/variant_key.h"
 #include "scene/world.h"
@@ -32,7 +33,8 @@ struct FrameData {
     std::vector<gpu::VertexUv> uvs;          // parallel to vertices; empty without forms.surface
     std::vector<gpu::VertexUv> flat_uvs;     // parallel to flat_vertices; empty without forms.surface
     gpu::GlintFrame frame{};
-    SceneForms forms; // light counts and forms, vertex tints
+    SceneForms forms;   // light counts and forms, vertex tints
+    ShadowPlan shadows; // the shadow-map layers (empty: no light casts)
     uint32_t triangle_count = 0;
 
     bool draws(Shading s) const {

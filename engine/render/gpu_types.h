@@ -16,7 +16,8 @@ static_assert(sizeof(GlintMaterial) == 4 * 16, "GlintMaterial is four vec4s");
 static_assert(offsetof(GlintMaterial, ke) == 3 * 16);
 static_assert(sizeof(GlintSurface) == 5 * 16, "GlintSurface is five vec4s");
 static_assert(offsetof(GlintSurface, flags) == 4 * 16);
-static_assert(sizeof(GlintFrame) == 64 + 3 * 16, "GlintFrame: mat4 + three vec4s");
+static_assert(sizeof(GlintFrame) == 64 + 4 * 16, "GlintFrame: mat4 + four vec4s");
+static_assert(sizeof(GlintShadowLayer) == 64 + 2 * 16, "GlintShadowLayer: mat4 + two vec4s");
 static_assert(sizeof(GlintFrame) <= 128, "push constants: 128 bytes is the guaranteed minimum");
 
 // Vertex for Gouraud and Phong (indexed): locations 0..3 of the stage files.

@@ -6,6 +6,7 @@
 #include "render/frame_data.h"
 #include "render/light_tiles.h"
 #include "render/resource_budget.h"
+#include "render/shadow_pass.h"
 #include "render/spec_constants.h"
 #include "render/texture_set.h"
 #include "render/variant_key.h"
@@ -49,12 +50,14 @@ struct BindingSlot {
     uint32_t binding;
     VkDescriptorType type;
 };
-constexpr uint32_t kBindings = 4;
+constexpr uint32_t kBindings = 6;
 constexpr BindingSlot kBindingSlots[kBindings] = {
     {gpu::GLINT_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {gpu::GLINT_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {gpu::GLINT_BINDING_LIGHTS_UNIFORM, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC},
     {gpu::GLINT_BINDING_SURFACES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {gpu::GLINT_BINDING_SHADOW_MAPS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+    {gpu::GLINT_BINDING_SHADOW_LAYERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
 };
 
 VkFormat color_format(const VariantKey& k) {
@@ -117,6 +120,7 @@ struct Renderer::Impl {
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;
     std::unique_ptr<TextureSet> textures;
+    std::unique_ptr<ShadowPass> shadows;
     vk::Buffer zero_uv; // the stride-0 texture coordinates of variants without surface inputs
     std::unordered_map<VariantKey, VkPipeline, VariantKeyHash> pipelines;
 
@@ -176,6 +180,7 @@ struct Renderer::Impl {
         flat_uvs.reset();
         zero_uv.reset();
         textures.reset();
+        shadows.reset();
         cache.reset();
     }
 
@@ -203,11 +208,12 @@ struct Renderer::Impl {
         li.pushConstantRangeCount = 1;
         li.pPushConstantRanges = &pc;
         VK_CHECK(vkCreatePipelineLayout(ctx->device, &li, nullptr, &layout));
-        VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
-                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1}};
+        VkDescriptorPoolSize sizes[3] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4},
+                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
+                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
         VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         pi.maxSets = 1;
-        pi.poolSizeCount = 2;
+        pi.poolSizeCount = 3;
         pi.pPoolSizes = sizes;
         VK_CHECK(vkCreateDescriptorPool(ctx->device, &pi, nullptr, &pool));
     }
@@ -279,6 +285,13 @@ struct Renderer::Impl {
             plan_tiles(scene, *data, t != Target::rgba8, device_memory_limits(ctx->physical, ctx->memory), max_tile);
         if (!tile_plan) return tile_plan.error();
         FrameData& fd = *data;
+        // The shadow maps are one array, not tiled: refused up front when it is too big.
+        if (shadow_map_bytes(fd.shadows) > double(max_image_bytes))
+            return input_error((scene.source.empty() ? std::string("scene") : scene.source.string()) +
+                               ": render.shadows: " + std::to_string(fd.shadows.layers.size()) + " shadow maps of " +
+                               std::to_string(scene.render.shadows.resolution) + "^2 need " +
+                               std::to_string(int(shadow_map_bytes(fd.shadows) / double(1 << 20))) +
+                               " MiB, over the 2048 MiB limit: lower shadows.resolution or the area lights' samples");
 
         // The lights each part of the image needs (Phong; render/light_tiles.h). Without culling,
         // or when every tile needs every light, one set and one full-image draw.
@@ -434,6 +447,7 @@ struct Renderer::Impl {
         if (!fd.flat_uvs.empty())
             flat_uvs = vk::create_buffer_with(*ctx, fd.flat_uvs.data(), fd.flat_uvs.size() * sizeof(gpu::VertexUv), vb);
         textures->upload(*ctx, scene);
+        shadows->prepare(fd.shadows, world);
 
         VK_CHECK(vkResetDescriptorPool(ctx->device, pool, 0));
         VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -441,10 +455,13 @@ struct Renderer::Impl {
         ai.descriptorSetCount = 1;
         ai.pSetLayouts = &set_layout;
         VK_CHECK(vkAllocateDescriptorSets(ctx->device, &ai, &set));
+        const VkDescriptorImageInfo shadow_maps = shadows->maps();
         VkDescriptorBufferInfo bi[kBindings] = {{lights.buffer, 0, VK_WHOLE_SIZE},
                                                 {materials.buffer, 0, VK_WHOLE_SIZE},
                                                 {light_sets.buffer, 0, set_range},
-                                                {surfaces.buffer, 0, VK_WHOLE_SIZE}};
+                                                {surfaces.buffer, 0, VK_WHOLE_SIZE},
+                                                {},
+                                                shadows->layers()};
         VkWriteDescriptorSet w[kBindings]{};
         for (uint32_t i = 0; i < kBindings; ++i) {
             w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -452,7 +469,10 @@ struct Renderer::Impl {
             w[i].dstBinding = kBindingSlots[i].binding;
             w[i].descriptorCount = 1;
             w[i].descriptorType = kBindingSlots[i].type;
-            w[i].pBufferInfo = &bi[i];
+            if (kBindingSlots[i].type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER)
+                w[i].pImageInfo = &shadow_maps;
+            else
+                w[i].pBufferInfo = &bi[i];
         }
         vkUpdateDescriptorSets(ctx->device, kBindings, w, 0, nullptr);
 
@@ -469,6 +489,7 @@ struct Renderer::Impl {
             forms.surface = fd.forms.surface;
             forms.cull_back = fd.forms.cull_back;
             forms.all_two_sided = fd.forms.all_two_sided;
+            forms.shadow_filter = fd.forms.shadow_filter;
             key = make_variant_key(r, sh, forms, t != Target::rgba8, lights_in_uniform, t == Target::rgba32f_hdr);
             bool c = false;
             it->second = pipeline_for(key, &c);
@@ -612,8 +633,14 @@ struct Renderer::Impl {
         if ((want == Target::rgba8) != (target == Target::rgba8))
             return runtime_error("draw(): the image type does not match the prepared target");
         auto t0 = Clock::now();
+        // The shadow maps once per frame, before the tiles that read them.
+        const bool shadow_first = shadows->active() && tiles.count() > 1;
+        if (shadow_first) vk::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) { shadows->record(cmd); });
         if (tiles.count() == 1) {
-            vk::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) { record(cmd, {0, 0}); });
+            vk::submit_and_wait(*ctx, [&](VkCommandBuffer cmd) {
+                shadows->record(cmd);
+                record(cmd, {0, 0});
+            });
             vk::read_rows(*ctx, targets.readback, targets.layout, out);
         } else {
             const size_t bpp = targets.layout.bytes_per_pixel, pitch = size_t(image_extent.width) * bpp;
@@ -651,6 +678,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& option
     impl->vert[int(Shading::phong)] = vk::create_shader_module(c, phong_vert_spv, phong_vert_spv_size);
     impl->frag[int(Shading::phong)] = vk::create_shader_module(c, phong_frag_spv, phong_frag_spv_size);
     impl->create_layouts();
+    impl->shadows = std::make_unique<ShadowPass>(*impl->ctx, impl->cache->handle());
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 

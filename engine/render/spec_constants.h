@@ -33,13 +33,15 @@ struct SpecValues {
     uint32_t tone_map = 0;       // GLINT_TONE_MAP_*
     float exposure_scale = 1.0f; // 2^EV
     uint32_t hdr = 0;
+    uint32_t shadow_filter = 0; // GLINT_SHADOW_*
+    uint32_t shadow_mask = 0;
 };
 
 static_assert(uint32_t(ToneMap::none) == gpu::GLINT_TONE_MAP_NONE);
 static_assert(uint32_t(ToneMap::khr_pbr_neutral) == gpu::GLINT_TONE_MAP_KHR_PBR_NEUTRAL);
 static_assert(uint32_t(ToneMap::aces) == gpu::GLINT_TONE_MAP_ACES);
 
-inline constexpr std::array<VkSpecializationMapEntry, 17> kSpecEntries{{
+inline constexpr std::array<VkSpecializationMapEntry, 19> kSpecEntries{{
     {gpu::GLINT_SC_DIRECTIONAL_COUNT, offsetof(SpecValues, directional_count), 4},
     {gpu::GLINT_SC_POINT_COUNT, offsetof(SpecValues, point_count), 4},
     {gpu::GLINT_SC_SPOT_COUNT, offsetof(SpecValues, spot_count), 4},
@@ -57,6 +59,8 @@ inline constexpr std::array<VkSpecializationMapEntry, 17> kSpecEntries{{
     {gpu::GLINT_SC_TONE_MAP, offsetof(SpecValues, tone_map), 4},
     {gpu::GLINT_SC_EXPOSURE_SCALE, offsetof(SpecValues, exposure_scale), 4},
     {gpu::GLINT_SC_HDR, offsetof(SpecValues, hdr), 4},
+    {gpu::GLINT_SC_SHADOW_FILTER, offsetof(SpecValues, shadow_filter), 4},
+    {gpu::GLINT_SC_SHADOW_MASK, offsetof(SpecValues, shadow_mask), 4},
 }};
 static_assert(kSpecEntries.size() * 4 == sizeof(SpecValues), "every SpecValues field has an entry");
 
@@ -79,6 +83,8 @@ inline SpecValues spec_values(const VariantKey& k) {
     v.tone_map = uint32_t(k.tone_map);
     v.exposure_scale = std::bit_cast<float>(k.exposure_bits);
     v.hdr = k.hdr;
+    v.shadow_filter = k.shadow_filter;
+    v.shadow_mask = k.shadow_mask;
     return v;
 }
 

@@ -19,10 +19,12 @@
 //   bits 28-43 point light count, area samples included (at most 65535)
 //   bits 44-55 spot light count          (at most 4095)
 //   bit  56    cull back       every drawn material culls back faces (glTF doubleSided false)
+//   bits 57-58 shadow filter   GLINT_SHADOW_*: 0 no shadow code, 1 none, 2 pcf, 3 smooth
 // forms() (word 1): the light forms of the first GLINT_SC_MASKED_LIGHTS lights,
 //   bits  0-31 range mask      light i has a glTF range window
 //   bits 32-63 smooth mask     light i is a smooth (KHR) spot
 // exposure_bits (word 2): the float bits of 2^EV (0x3f800000 for 0 EV)
+// shadow_mask (word 3): bit i, light i casts a shadow (the first GLINT_SC_MASKED_LIGHTS lights)
 //
 // Filters drop bits a variant ignores, so equal pipelines get equal keys: `specular` and
 // `clamp vertex` exist only for Gouraud; srgb only with the 8-bit target; hdr only with the float
@@ -60,6 +62,8 @@ struct VariantKey {
     PunctualCounts counts;
     uint32_t range_mask = 0;
     uint32_t smooth_mask = 0;
+    uint32_t shadow_filter = 0; // GLINT_SHADOW_*
+    uint32_t shadow_mask = 0;
 
     uint64_t bits() const {
         return uint64_t(shading) | uint64_t(blinn) << 2 | uint64_t(infinite_viewer) << 3 | uint64_t(two_sided) << 4 |
@@ -67,18 +71,19 @@ struct VariantKey {
                uint64_t(srgb) << 8 | uint64_t(msaa4) << 9 | uint64_t(tinted) << 10 | uint64_t(lights_in_uniform) << 11 |
                uint64_t(hdr) << 12 | uint64_t(tone_map) << 13 | uint64_t(surface) << 15 |
                uint64_t(counts.directional & 0xfff) << 16 | uint64_t(counts.point & 0xffff) << 28 |
-               uint64_t(counts.spot & 0xfff) << 44 | uint64_t(cull_back) << 56;
+               uint64_t(counts.spot & 0xfff) << 44 | uint64_t(cull_back) << 56 | uint64_t(shadow_filter & 3) << 57;
     }
     uint64_t forms() const { return uint64_t(range_mask) | uint64_t(smooth_mask) << 32; }
     bool operator==(const VariantKey& o) const {
-        return bits() == o.bits() && forms() == o.forms() && exposure_bits == o.exposure_bits;
+        return bits() == o.bits() && forms() == o.forms() && exposure_bits == o.exposure_bits &&
+               shadow_mask == o.shadow_mask;
     }
 };
 
 struct VariantKeyHash {
     size_t operator()(const VariantKey& k) const {
         return std::hash<uint64_t>()((k.bits() * 0x9e3779b97f4a7c15ull ^ k.forms()) * 0x9e3779b97f4a7c15ull ^
-                                     k.exposure_bits);
+                                     k.exposure_bits ^ uint64_t(k.shadow_mask) << 32);
     }
 };
 
@@ -95,6 +100,8 @@ struct SceneForms {
     bool surface = false;       // per-fragment material inputs: textures, masks, or sides that differ
     bool cull_back = false;     // every drawn material culls its back faces (pipeline state)
     bool all_two_sided = false; // every drawn material is two-sided (as render.two_sided)
+    uint32_t shadow_filter = 0; // GLINT_SHADOW_*: 0 when no light casts
+    uint32_t shadow_mask = 0;   // bit i: light i casts (GlintLight.spot2.y >= 0)
 };
 
 // lights_in_uniform: the renderer decides, from the light count and the device's uniform limit.
@@ -122,6 +129,8 @@ inline VariantKey make_variant_key(const RenderSettings& r, Shading shading, con
     k.counts = forms.counts;
     k.range_mask = forms.range_mask;
     k.smooth_mask = forms.smooth_mask;
+    k.shadow_filter = forms.shadow_filter;
+    k.shadow_mask = forms.shadow_filter ? forms.shadow_mask : 0;
     return k;
 }
 

@@ -2,6 +2,7 @@
 
 #include "vk/check.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -130,7 +131,7 @@ void Image::reset() {
 }
 
 Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
-                   VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mip_levels) {
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mip_levels, uint32_t array_layers) {
     Image img;
     img.device = ctx.device;
     img.format = format;
@@ -141,13 +142,13 @@ Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSam
     ci.format = format;
     ci.extent = {extent.width, extent.height, 1};
     ci.mipLevels = mip_levels;
-    ci.arrayLayers = 1;
+    ci.arrayLayers = std::max(array_layers, 1u);
     ci.samples = samples;
     ci.tiling = VK_IMAGE_TILING_OPTIMAL;
     ci.usage = usage;
     ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_ALLOC_CHECK(vkCreateImage(ctx.device, &ci, nullptr, &img.image), VkDeviceSize(extent.width) * extent.height,
-                   "image");
+    VK_ALLOC_CHECK(vkCreateImage(ctx.device, &ci, nullptr, &img.image),
+                   VkDeviceSize(extent.width) * extent.height * std::max(array_layers, 1u), "image");
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, img.image, &req);
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -157,9 +158,9 @@ Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSam
     VK_ALLOC_CHECK(vkBindImageMemory(ctx.device, img.image, img.memory, 0), req.size, "image");
     VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = img.image;
-    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.viewType = array_layers >= 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     vi.format = format;
-    vi.subresourceRange = {aspect, 0, mip_levels, 0, 1};
+    vi.subresourceRange = {aspect, 0, mip_levels, 0, std::max(array_layers, 1u)};
     VK_CHECK(vkCreateImageView(ctx.device, &vi, nullptr, &img.view));
     return img;
 }

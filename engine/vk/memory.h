@@ -65,8 +65,10 @@ struct Image {
     void reset();
 };
 
-// Device-local 2D image with `mip_levels` levels and a view of `aspect` over all of them.
+// Device-local 2D image with `mip_levels` levels and a view of `aspect` over all of them; with
+// array_layers >= 1 an array image of that many layers, and its view a 2D array view of them all.
 Image create_image(const Context& ctx, VkFormat format, VkExtent2D extent, VkSampleCountFlagBits samples,
-                   VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mip_levels = 1);
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t mip_levels = 1,
+                   uint32_t array_layers = 0);
 
 } // namespace glint::vk

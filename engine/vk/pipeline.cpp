@@ -63,7 +63,8 @@ VkPipeline create_graphics_pipeline(const Context& ctx, VkPipelineCache cache, c
     blend.colorWriteMask =
         VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    cb.attachmentCount = 1;
+    const bool depth_only = d.fragment == VK_NULL_HANDLE;
+    cb.attachmentCount = depth_only ? 0 : 1;
     cb.pAttachments = &blend;
 
     VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
@@ -72,12 +73,12 @@ VkPipeline create_graphics_pipeline(const Context& ctx, VkPipelineCache cache, c
     dy.pDynamicStates = dynamic;
 
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
+    rendering.colorAttachmentCount = depth_only ? 0 : 1;
     rendering.pColorAttachmentFormats = &d.color_format;
     rendering.depthAttachmentFormat = d.depth_format;
 
     VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-    ci.stageCount = 2;
+    ci.stageCount = depth_only ? 1 : 2;
     ci.pStages = stages;
     ci.pVertexInputState = &vi;
     ci.pInputAssemblyState = &ia;

@@ -14,12 +14,12 @@ VkShaderModule create_shader_module(const Context& ctx, const uint32_t* code, si
 
 struct GraphicsPipelineDesc {
     VkShaderModule vertex = VK_NULL_HANDLE;
-    VkShaderModule fragment = VK_NULL_HANDLE;
+    VkShaderModule fragment = VK_NULL_HANDLE;             // null: depth only (no fragment stage, no colour)
     const VkSpecializationInfo* specialization = nullptr; // both stages
     VkPipelineLayout layout = VK_NULL_HANDLE;
     std::vector<VkVertexInputBindingDescription> bindings;
     std::vector<VkVertexInputAttributeDescription> attributes;
-    VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM; // ignored without a fragment stage
     VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     bool cull_back = false; // glTF single-sided materials; otherwise nothing is culled

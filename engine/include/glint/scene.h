@@ -51,6 +51,31 @@ struct Camera {
     double ymag = 1; // orthographic only; > 0
 };
 
+// Shadows, opt-in: without them a light reaches every point it faces (the pure local model, and
+// every image as it was). A light casts when Light::shadows or ShadowSettings::all is set. The
+// renderer uses shadow maps (engine/model/shadow_maps.h has the rule), the ground truth exact
+// shadow rays. The visibility scales the light's diffuse and specular terms, not its ambient one.
+enum class ShadowFilter : uint8_t {
+    none,   // one texel: hard, aliased edges
+    pcf,    // 3x3 texels averaged (percentage-closer filtering)
+    smooth, // 4x4 texels under a tent (3x3 bilinear taps): continuous across texels
+};
+enum class AreaShadows : uint8_t {
+    per_sample, // every sample of an area light casts from its own cube (N hard copies: banding)
+    shared,     // one cube at the light's centre serves all its samples (cheap; one hard shadow)
+};
+inline constexpr int kMinShadowResolution = 16;
+inline constexpr int kMaxShadowResolution = 8192;
+inline constexpr double kMaxShadowBias = 100.0; // texels
+struct ShadowSettings {
+    bool all = false;        // every light casts (render.shadows: true, --shadows)
+    int resolution = 1024;   // texels per side of each map (each face of a cube), 16 to 8192
+    double bias = 1.0;       // constant depth bias, in map texels at the receiver, >= 0
+    double slope_bias = 1.0; // in texels, times tan(angle(N, L)) (capped at 10), >= 0
+    ShadowFilter filter = ShadowFilter::pcf;
+    AreaShadows area = AreaShadows::per_sample;
+};
+
 struct RenderSettings {
     int width = 512;
     int height = 512;
@@ -78,6 +103,7 @@ struct RenderSettings {
     // whose bounded contributions add up to at most light_cutoff; no pixel then moves by more.
     bool light_culling = true;
     double light_cutoff = 0.0;
+    ShadowSettings shadows;
 };
 
 // Textures (glTF's baseColorTexture and emissiveTexture). They only change the material's inputs:
@@ -179,6 +205,8 @@ struct Light {
     int samples_u = 4; // line: the sample count; disk and low-discrepancy: samples_u*samples_v
     int samples_v = 4; // (4x4: a scene file's default for a rect)
     SamplePattern pattern = SamplePattern::grid;
+
+    bool shadows = false; // casts shadows (also when RenderSettings::shadows.all)
 };
 
 // Polygon mesh. Faces are polygons (convex ones drawn as a fan, concave or non-planar ones
@@ -296,6 +324,14 @@ inline bool material_has_surface_inputs(const Material& m) {
 inline void set_scene_shading(Scene& scene, Shading shading) {
     scene.render.shading = shading;
     for (Object& o : scene.objects) o.shading.reset();
+}
+
+// Whether a light casts shadows in this scene.
+inline bool casts_shadows(const Scene& scene, const Light& light) { return light.shadows || scene.render.shadows.all; }
+inline bool scene_has_shadows(const Scene& scene) {
+    for (const Light& l : scene.lights)
+        if (casts_shadows(scene, l)) return true;
+    return false;
 }
 
 // The shading an object is drawn with: its own, or the scene's.

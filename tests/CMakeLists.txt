@@ -26,7 +26,7 @@ set(GLINT_LAVAPIPE_SUITES AutoQualityPerObject BenchmarkCli CheckCli CiRecipes C
     DeterminismEnv ErrorModel FailureModes GltfTextureGolden GltfTextureGpu GoldenHelper HdrOutputs GoldenSuite
     LectureScenes/AutoQuality LightTiles LightingGpu MixedShading ModelCli ModelLights MotionCli MotionLecture
     OutputSafety ProvenanceCli Render Orthographic RenderOutputs ResourceBudget Scenes/TiledRender
-    Table/HostileCorpus TiledRenderStats ToneMapGpu VulkanContext)
+    ShadowFailureModes ShadowRender Table/HostileCorpus TiledRenderStats ToneMapGpu VulkanContext)
 list(TRANSFORM GLINT_LAVAPIPE_SUITES APPEND ".*")
 list(JOIN GLINT_LAVAPIPE_SUITES ":" GLINT_LAVAPIPE_TESTS)
 gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${GLINT_BROWSER_TESTS}"

@@ -76,9 +76,14 @@ vec3 glint_scene_light(uint i, uint kind, GlintMaterial m, vec3 P, vec3 N, vec3 
     bool smooth_spot = masked ? (SMOOTH_MASK & bit) != 0u : l.spot.w == GLINT_SPOT_SMOOTH;
     float visibility = 1.0;
     if (SHADOW_FILTER != GLINT_SHADOW_OFF && (masked ? (SHADOW_MASK & bit) != 0u : l.spot2.y >= 0.0)) {
-        // Only where the light faces the point: elsewhere it adds its ambient term alone.
+        // Only where the light faces the point (elsewhere it adds its ambient term alone) and
+        // reaches it: inside a spot's cone and a range window; elsewhere it adds nothing at all.
+        // (llvmpipe skips a branch that no lane of a fragment group takes.)
         vec3 L = glint_light_vector(l, kind, P, N);
-        if (dot(N, L) > 0.0) {
+        bool reaches = dot(N, L) > 0.0;
+        if (kind == GLINT_LIGHT_SPOT) reaches = reaches && glint_spot_factor_form(l, dot(-L, l.direction.xyz), smooth_spot) > 0.0;
+        if (has_range) reaches = reaches && length(l.position.xyz - P) < l.attenuation.w;
+        if (reaches) {
             uint layer = glint_shadow_layer(uint(l.spot2.y), uint(l.spot2.z), P,
                                             glint_shadow_layers[uint(l.spot2.y)].eye.xyz);
             visibility = glint_shadow_visibility(glint_shadow_maps, glint_shadow_layers[layer], layer, P, N, L,

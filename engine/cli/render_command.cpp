@@ -457,6 +457,7 @@ int run_render(const std::vector<std::string>& argv) {
         j["lights_per_pixel"] = stats.lights_per_pixel;
         j["light_rects"] = stats.light_rects;
         j["tiles"] = stats.tiles;
+        j["shadow_layers"] = stats.shadow_layers;
         j["pipelines"] = stats.pipelines_used;
         j["frames"] = benchmark_frames;
         j["median_ms"] = median;

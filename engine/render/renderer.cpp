@@ -539,6 +539,7 @@ struct Renderer::Impl {
         stats.tiles = tiles.count();
         stats.pipelines_used = uint32_t(used.size());
         stats.lights_per_pixel = plan.lights_per_pixel_kept;
+        stats.shadow_layers = uint32_t(fd.shadows.layers.size());
         return Ok{};
     }
 

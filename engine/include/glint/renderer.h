@@ -40,6 +40,7 @@ struct FrameStats {
     uint32_t tiles = 1;            // render passes the image was drawn in (1: untiled)
     uint32_t pipelines_used = 1;   // pipeline variants a frame draws with
     double lights_per_pixel = 0;   // light evaluations per pixel after culling (Phong), tile average
+    uint32_t shadow_layers = 0;    // shadow-map layers drawn per frame (0: no light casts)
 };
 
 // Where Renderer::create's time went, in ms (see vk/context.h for what each step does).

@@ -34,6 +34,7 @@ struct Case {
     Material material;
     dvec3 P, N, eye_or_dir;
     bool blinn = false, specular = true, infinite = false;
+    double visibility = 1.0; // < 1: in a (partial) shadow; scales diffuse and specular only
     const char* kind = "random";
     // Near a discontinuity of the model (spot cone edge, N.L = 0 for the specular gate), where
     // float and double may take different branches: either side's value is accepted.
@@ -133,6 +134,10 @@ Case random_case(Rng& rng) {
     c.infinite = rng.next() & 1;
     c.specular = (rng.next() % 8) != 0;
     c.eye_or_dir = c.infinite ? random_unit(rng) : random_unit(rng) * rng.uniform(1.0, 10.0);
+    if (rng.uniform() < 0.3) {
+        c.visibility = f(rng.uniform() < 0.3 ? 0.0 : rng.uniform());
+        c.kind = "shadowed";
+    }
     return c;
 }
 
@@ -201,6 +206,7 @@ GpuCase pack(const Case& c) {
     GpuCase g{};
     g.light = pack_light(c.light);
     g.material = pack_material(c.material);
+    g.material.ka.w = float(c.visibility); // the harness's visibility (ka.a is otherwise unused)
     g.position = gpu::vec4(float(c.P.x), float(c.P.y), float(c.P.z), float(uint32_t(c.light.kind)));
     g.normal = gpu::vec4(float(c.N.x), float(c.N.y), float(c.N.z), c.blinn ? 1.0f : 0.0f);
     g.view = gpu::vec4(float(c.eye_or_dir.x), float(c.eye_or_dir.y), float(c.eye_or_dir.z),
@@ -210,7 +216,7 @@ GpuCase pack(const Case& c) {
 
 dvec3 reference(const Case& c, bool specular) {
     dvec3 V = view_vector(c.P, c.N, c.eye_or_dir, c.eye_or_dir, c.infinite);
-    return light_contribution(c.light, c.material, c.P, c.N, V, {c.blinn, specular});
+    return light_contribution(c.light, c.material, c.P, c.N, V, {c.blinn, specular}, c.visibility);
 }
 
 // Runs the compute harness over `cases` and returns one rgb result per case.

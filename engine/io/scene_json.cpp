@@ -166,7 +166,8 @@ void parse_shadows(const Json& j, const std::string& path, ShadowSettings& s) {
         s.all = json_io::read_bool(j, path);
         return;
     }
-    ObjectReader r(j, path, "shadow settings (true, false, or an object)");
+    if (!j.is_object()) fail(path, "expected true, false or an object of shadow settings, got " + describe(j));
+    ObjectReader r(j, path, "shadow settings");
     s.all = r.boolean("all").value_or(true);
     if (auto v = r.integer("resolution", kMinShadowResolution, kMaxShadowResolution)) s.resolution = *v;
     if (auto v = r.number("bias", {0, kMaxShadowBias})) s.bias = *v;

@@ -64,6 +64,24 @@ Status check_camera(const Camera& c) {
     return Ok{};
 }
 
+// The scene file's ranges for render.shadows (io/scene_json.cpp's parse_shadows), checked even
+// when no light casts, as the file's are.
+Status check_shadows(const ShadowSettings& s) {
+    if (s.resolution < kMinShadowResolution || s.resolution > kMaxShadowResolution)
+        return bad("render.shadows.resolution", "must be in [" + std::to_string(kMinShadowResolution) + ", " +
+                                                    std::to_string(kMaxShadowResolution) + "] (texels per side), got " +
+                                                    std::to_string(s.resolution));
+    for (auto [name, v] :
+         {std::pair{"render.shadows.bias", s.bias}, std::pair{"render.shadows.slope_bias", s.slope_bias}})
+        if (!(v >= 0 && v <= kMaxShadowBias))
+            return bad(name, "must be in [0, " + num(kMaxShadowBias) + "] (texels), got " + num(v));
+    if (uint32_t(s.filter) > uint32_t(ShadowFilter::smooth))
+        return bad("render.shadows.filter", "must be none, pcf or smooth, got " + std::to_string(int(s.filter)));
+    if (uint32_t(s.area) > uint32_t(AreaShadows::shared))
+        return bad("render.shadows.area", "must be per_sample or shared, got " + std::to_string(int(s.area)));
+    return Ok{};
+}
+
 Status check_render(const RenderSettings& r) {
     if (r.width < 1 || r.width > max_image_size || r.height < 1 || r.height > max_image_size)
         return bad("image", "width and height must be in [1, " + std::to_string(max_image_size) + "], got " +
@@ -80,7 +98,7 @@ Status check_render(const RenderSettings& r) {
         return bad("render.exposure", "must be in [-32, 32] (EV), got " + num(r.exposure));
     if (uint32_t(r.tone_map) > uint32_t(ToneMap::aces))
         return bad("render.tone_map", "must be none, khr-pbr-neutral or aces, got " + std::to_string(int(r.tone_map)));
-    return Ok{};
+    return check_shadows(r.shadows);
 }
 
 Status check_texture_ref(const std::optional<TextureRef>& ref, size_t textures, const std::string& p) {

@@ -10,6 +10,7 @@
 #include "io/output_file.h"
 #include "io/provenance.h"
 #include "metrics/diff_policy.h"
+#include "model/shadow_maps.h"
 #include "model/tone_map.h"
 
 #include <glint/compare.h>
@@ -97,6 +98,23 @@ std::string image_options(const std::vector<std::string>& argv) {
         out += " " + (plain ? a : quoted + "'");
     }
     return out;
+}
+
+// The shadow settings as the scene file spells them (render.shadows), plus the lights that cast,
+// for --json and --benchmark; only called when a light casts, so a render without shadows prints
+// what it printed before.
+nlohmann::ordered_json shadow_summary(const Scene& scene) {
+    const ShadowSettings& s = scene.render.shadows;
+    nlohmann::ordered_json casting = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < scene.lights.size(); ++i)
+        if (casts_shadows(scene, scene.lights[i])) casting.push_back(i);
+    return {{"all", s.all},
+            {"lights", casting},
+            {"resolution", s.resolution},
+            {"bias", s.bias},
+            {"slope_bias", s.slope_bias},
+            {"filter", shadow_filter_name(s.filter)},
+            {"area", s.area == AreaShadows::shared ? "shared" : "per_sample"}};
 }
 
 // Writes bytes to standard output (`-o -`), whole; a terminal is refused before any work.
@@ -452,6 +470,7 @@ int run_render(const std::vector<std::string>& argv) {
         j["height"] = scene->render.height;
         j["shading"] = shading_summary(*scene);
         j["msaa"] = scene->render.msaa;
+        if (scene_has_shadows(*scene)) j["shadows"] = shadow_summary(*scene);
         j["triangles"] = stats.triangles;
         j["lights"] = stats.lights;
         j["lights_per_pixel"] = stats.lights_per_pixel;
@@ -538,6 +557,7 @@ int run_render(const std::vector<std::string>& argv) {
         j["srgb"] = scene->render.srgb;
         j["exposure"] = scene->render.exposure;
         j["tone_map"] = tone_map_name(scene->render.tone_map);
+        if (scene_has_shadows(*scene)) j["shadows"] = shadow_summary(*scene);
         j["background"] = transparent ? "transparent" : "scene";
         j["triangles"] = stats.triangles;
         j["lights"] = stats.lights;

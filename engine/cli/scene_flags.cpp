@@ -39,6 +39,39 @@ Status set_enum(const Args& args, const std::string& flag, E& target,
     return Ok{};
 }
 
+// --shadows makes every light cast; --no-shadows makes none cast, the file's per-light "shadows"
+// included, so one scene renders with and without for a comparison. The settings flags shape the
+// maps of whichever lights cast (they change nothing when none does).
+Status apply_shadow_flags(const Args& args, Scene& scene) {
+    ShadowSettings& s = scene.render.shadows;
+    if (args.has("--shadows") && args.has("--no-shadows"))
+        return input_error("--shadows and --no-shadows: give one of them");
+    if (args.has("--shadows")) s.all = true;
+    if (args.has("--no-shadows")) {
+        s.all = false;
+        for (Light& l : scene.lights) l.shadows = false;
+    }
+    if (auto v = args.get("--shadow-resolution")) {
+        auto n = parse_int(*v, "--shadow-resolution (texels per side)", kMinShadowResolution, kMaxShadowResolution);
+        if (!n) return n.error();
+        s.resolution = int(*n);
+    }
+    for (auto [flag, target] : {std::pair{"--shadow-bias", &s.bias}, std::pair{"--shadow-slope-bias", &s.slope_bias}}) {
+        if (auto v = args.get(flag)) {
+            auto b = parse_double(*v, std::string(flag) + " (texels)", 0.0, kMaxShadowBias);
+            if (!b) return b.error();
+            *target = *b;
+        }
+    }
+    if (Status st = set_enum<ShadowFilter>(
+            args, "--shadow-filter", s.filter,
+            {{"none", ShadowFilter::none}, {"pcf", ShadowFilter::pcf}, {"smooth", ShadowFilter::smooth}});
+        !st)
+        return st;
+    return set_enum<AreaShadows>(args, "--area-shadows", s.area,
+                                 {{"per-sample", AreaShadows::per_sample}, {"shared", AreaShadows::shared}});
+}
+
 Status apply_flags(const Args& args, Scene& scene) {
     RenderSettings& r = scene.render;
     if (Status s = set_enum<Shading>(args, "--shading", r.shading, shading_names); !s) return s;
@@ -96,7 +129,7 @@ Status apply_flags(const Args& args, Scene& scene) {
         if (!e) return e.error();
         r.light_cutoff = *e;
     }
-    return Ok{};
+    return apply_shadow_flags(args, scene);
 }
 
 // X,Y,Z: three finite numbers within the scene file's coordinate limit.
@@ -177,6 +210,14 @@ const std::vector<OptionSpec>& scene_flag_specs() {
         {"--light-cutoff", "", "E",
          "Phong: also skip per tile the weakest lights whose bounded contributions add "
          "up to <= E/255 (no pixel moves by more; default 0)"},
+        {"--shadows", "", "", "every light casts shadows (shadow maps; default: none, the pure local model)"},
+        {"--no-shadows", "", "", "no light casts, whatever the scene file says (for comparisons)"},
+        {"--shadow-resolution", "", "N", "texels per side of each shadow map (cube face), 16 to 8192 (default 1024)"},
+        {"--shadow-filter", "", "F", "none (hard) | pcf (3x3 texels; default) | smooth (tent over 4x4)"},
+        {"--shadow-bias", "", "B", "constant depth bias in map texels at the receiver, 0 to 100 (default 1)"},
+        {"--shadow-slope-bias", "", "S", "depth bias in texels x tan(angle(N, L)), 0 to 100 (default 1)"},
+        {"--area-shadows", "", "MODE",
+         "per-sample (each area-light sample casts; default) | shared (one cube at the light's centre)"},
         {"--compat", "", "MODE", "gl: reproduce OpenGL fixed-function (Blinn, GL defaults, clamped vertex colours)"},
         {"--camera", "", "auto|INDEX|NAME",
          "auto: frame the whole scene from the camera's view direction; INDEX or NAME: "

@@ -1,8 +1,10 @@
-// The flags that pick and adjust a scene, shared by render, truth and sweep: --compat, --size,
+// The flags that pick and adjust a scene, shared by render, truth, sweep and motion: --compat, --size,
 // --shading, --specular, --viewer, --two-sided, --flat-convention, --no-gouraud-specular, --msaa,
-// --area-samples, --srgb, --light-culling, --light-cutoff, and the camera: --camera auto|INDEX|NAME,
-// --eye, --target, --up, --fov. Flags override the file, which is loaded with the --compat defaults
-// (the camera flags are applied by the loader, before a default light rig is set in its frame).
+// --area-samples, --srgb, --light-culling, --light-cutoff, the shadows (--shadows, --no-shadows,
+// --shadow-resolution, --shadow-filter, --shadow-bias, --shadow-slope-bias, --area-shadows), and the
+// camera: --camera auto|INDEX|NAME, --eye, --target, --up, --fov. Flags override the file, which is
+// loaded with the --compat defaults (the camera flags are applied by the loader, before a default
+// light rig is set in its frame).
 #pragma once
 
 #include "cli/args.h"

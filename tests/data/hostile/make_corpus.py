@@ -129,6 +129,40 @@ put(S + "huge_work_phong.json",
           lights=[{"type": "area", "center": [0, 2, 0], "u": [1, 0, 0], "v": [0, 0, 1], "samples": [64, 64]}] * 15),
     RENDER, 2, "the frame is too much work")
 
+# Shadows (docs/scene-format.md, "Shadows"): a light's "shadows" is a bool; render.shadows is a
+# bool or an object of settings, each with its type and range (resolution [16, 8192] texels,
+# bias and slope_bias [0, 100] texels, filter none|pcf|smooth, area per_sample|shared).
+def shadows(value):
+    return scene(render={"shadows": value})
+
+
+put(S + "light_shadows_string.json", scene(lights=[{"type": "point", "position": [2, 2, 2], "shadows": "yes"}]),
+    RENDER, 2, "lights[0].shadows")
+put(S + "shadows_string.json", shadows("on"), RENDER, 2, "render.shadows: expected true, false or an object")
+put(S + "shadows_number.json", shadows(1), RENDER, 2, "render.shadows: expected true, false or an object")
+put(S + "shadows_unknown_key.json", shadows({"blur": 2}), RENDER, 2, "render.shadows.blur: unknown field")
+put(S + "shadows_all_string.json", shadows({"all": "true"}), RENDER, 2, "render.shadows.all")
+put(S + "shadow_resolution_5.json", shadows({"resolution": 5}), RENDER, 2, "render.shadows.resolution")
+put(S + "shadow_resolution_8193.json", shadows({"resolution": 8193}), RENDER, 2, "render.shadows.resolution")
+put(S + "shadow_resolution_fraction.json", shadows({"resolution": 512.5}), RENDER, 2, "render.shadows.resolution")
+put(S + "shadow_resolution_string.json", shadows({"resolution": "1024"}), RENDER, 2, "render.shadows.resolution")
+put(S + "shadow_bias_negative.json", shadows({"bias": -1}), RENDER, 2, "render.shadows.bias")
+put(S + "shadow_slope_bias_101.json", shadows({"slope_bias": 101}), RENDER, 2, "render.shadows.slope_bias")
+put(S + "shadow_filter_soft.json", shadows({"filter": "soft"}), RENDER, 2, "render.shadows.filter")
+put(S + "shadow_area_dash.json", shadows({"area": "per-sample"}), RENDER, 2, "render.shadows.area")
+# Legal in every field, too big together: a 16x16 area light casting per sample is 256 cubes of 6
+# maps, 1536 x 8192^2 x 4 bytes = 384 GiB, refused before any allocation (the maps are one array,
+# over the 2 GiB image limit), from the file or from the flags, by all lights or by one.
+area_16x16 = {"type": "area", "center": [0, 2, 0], "u": [1, 0, 0], "v": [0, 0, 1], "samples": [16, 16]}
+HUGE_MAPS = "render.shadows: 1536 shadow maps of 8192^2 need"
+put(S + "shadow_maps_huge.json", scene(lights=[area_16x16], render={"shadows": {"resolution": 8192}}), RENDER, 2,
+    HUGE_MAPS)
+put(S + "shadow_maps_huge_one_light.json",
+    scene(lights=[dict(area_16x16, shadows=True)], render={"shadows": {"all": False, "resolution": 8192}}), RENDER,
+    2, HUGE_MAPS)
+put(S + "area_light_16x16.json", scene(lights=[area_16x16]), RENDER + " --shadows --shadow-resolution 8192", 2,
+    HUGE_MAPS)
+
 # ---- gallery files (F1, F2) ------------------------------------------------------------------
 
 G = "gallery/"

@@ -291,7 +291,9 @@ struct Renderer::Impl {
                                ": render.shadows: " + std::to_string(fd.shadows.layers.size()) + " shadow maps of " +
                                std::to_string(scene.render.shadows.resolution) + "^2 need " +
                                std::to_string(int(shadow_map_bytes(fd.shadows) / double(1 << 20))) +
-                               " MiB, over the 2048 MiB limit: lower shadows.resolution or the area lights' samples");
+                               " MiB, over the 2048 MiB limit: lower render.shadows.resolution (--shadow-resolution), "
+                               "the area lights' samples, or share one map per area light (\"area\": \"shared\", "
+                               "--area-shadows shared)");
 
         // The lights each part of the image needs (Phong; render/light_tiles.h). Without culling,
         // or when every tile needs every light, one set and one full-image draw.

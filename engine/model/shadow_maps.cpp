@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace glint {
@@ -127,6 +128,17 @@ ShadowPlan plan_shadows(const Scene& scene, const std::vector<PunctualLight>& li
         }
     }
     return plan;
+}
+
+ShadowPlan plan_frame_shadows(const Scene& scene, const std::vector<PunctualLight>& lights,
+                              const std::vector<dvec3>& positions) {
+    if (!scene_has_shadows(scene)) return {};
+    dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const dvec3& p : positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return plan_shadows(scene, lights, lo, hi);
 }
 
 uint32_t shadow_layer_for(const ShadowPlan& plan, const ShadowCaster& caster, dvec3 P) {

@@ -62,6 +62,12 @@ struct ShadowPlan {
 // every surface that can cast or receive.
 ShadowPlan plan_shadows(const Scene& scene, const std::vector<PunctualLight>& lights, dvec3 lo, dvec3 hi);
 
+// The plan a frame uses: none when !scene_has_shadows(scene), else plan_shadows() around the box
+// of `positions` (the world mesh's vertices: every surface that is drawn). The GPU renderer and
+// its CPU twin (truth/pipeline_reference.cpp) both call this, so their layers are the same.
+ShadowPlan plan_frame_shadows(const Scene& scene, const std::vector<PunctualLight>& lights,
+                              const std::vector<dvec3>& positions);
+
 // The layer of `caster` that holds P: its one layer, or for a cube the face of P - the cube's eye.
 uint32_t shadow_layer_for(const ShadowPlan& plan, const ShadowCaster& caster, dvec3 P);
 

@@ -6,8 +6,10 @@
 #include "scene/camera.h"
 #include "truth/parallel.h"
 #include "truth/raycast.h"
+#include "truth/shadow_emulation.h"
 
 #include <algorithm>
+#include <memory>
 
 namespace glint {
 
@@ -25,6 +27,13 @@ PipelineReference render_pipeline_reference(const Scene& scene, const WorldMesh&
     ShadeContext gouraud_ctx = ctx;
     gouraud_ctx.options.specular = r.gouraud_specular;
     ctx.options.specular = true;
+    // Shadows: the same layers as the GPU's frame (model/shadow_maps.h), read the GPU's way at the
+    // points each mode lights (flat: its lit point; Gouraud: each vertex; Phong: each pixel).
+    std::unique_ptr<ShadowEmulation> shadows;
+    if (scene_has_shadows(scene)) {
+        shadows = std::make_unique<ShadowEmulation>(plan_frame_shadows(scene, lights, w.positions), w);
+        ctx.visibility = gouraud_ctx.visibility = shadows.get();
+    }
     // Each object's own shading, or the scene's.
     std::vector<Shading> face_shading(w.face_count());
     bool any[3] = {false, false, false};

@@ -6,7 +6,9 @@
 #include "scene/camera.h"
 #include "truth/exact_surfaces.h"
 #include "truth/parallel.h"
+#include "truth/adaptive_quadrature.h"
 #include "truth/quadrature.h"
+#include "truth/shadow_rays.h"
 
 #include <algorithm>
 #include <atomic>
@@ -79,6 +81,17 @@ dvec3 integrate(const AreaSource& a, const Material& m, dvec3 P, dvec3 N, dvec3 
     return prev;
 }
 
+// The point of the light at parameters (s, t) in [0, 1]^2 (a line uses s), and the area element's
+// weight there (disk: polar coordinates, as integrate() uses them).
+dvec3 light_point(const AreaSource& a, double s, double t, double* weight) {
+    *weight = 1.0;
+    if (a.shape == AreaShape::line) return a.center + (s - 0.5) * a.u;
+    if (a.shape == AreaShape::rect) return a.center + (s - 0.5) * a.u + (t - 0.5) * a.v;
+    const double phi = 2 * std::numbers::pi * t;
+    *weight = 2 * s;
+    return a.center + s * (std::cos(phi) * a.u + std::sin(phi) * a.v);
+}
+
 } // namespace
 
 struct TruthSampler::State {
@@ -91,17 +104,24 @@ struct TruthSampler::State {
     std::unique_ptr<ExactScene> exact;
     std::atomic<size_t> unconverged{0}, integrals{0};
     std::atomic<int> highest{0};
+    std::atomic<size_t> shadow_integrals{0}, shadow_evaluations{0}, most_cells{0};
+    bool shadows = false;            // scene_has_shadows
+    std::vector<uint8_t> area_casts; // per `areas`: casts_shadows
 };
 
 TruthSampler::TruthSampler(const Scene& scene, const TruthOptions& opt) : s_(std::make_unique<State>()) {
     s_->scene = &scene;
     s_->opt = opt;
     std::vector<Light> punctual_only;
+    std::vector<uint32_t> punctual_source; // index in scene.lights of each of punctual_only
+    s_->shadows = scene_has_shadows(scene);
     for (const Light& l : scene.lights) {
         if (l.type != LightType::area) {
             punctual_only.push_back(l);
+            punctual_source.push_back(uint32_t(&l - scene.lights.data()));
             continue;
         }
+        s_->area_casts.push_back(casts_shadows(scene, l) ? 1 : 0);
         s_->area_lights.push_back(size_t(&l - scene.lights.data()));
         Light one = l;
         one.samples_u = one.samples_v = 1;
@@ -110,6 +130,7 @@ TruthSampler::TruthSampler(const Scene& scene, const TruthOptions& opt) : s_(std
         s_->areas.push_back({p.at(0), l.area_shape, l.center, l.u, l.v});
     }
     s_->lights = punctual_lights(punctual_only);
+    for (PunctualLight& p : s_->lights) p.source = punctual_source.at(p.source); // into scene.lights
     for (int n = 8; n <= std::max(opt.max_order_1d, opt.max_order_2d); n *= 2) (void)gauss_legendre(n);
     // The truth evaluates the full model (with specular) whatever the shading mode under test.
     s_->ctx = shade_context(scene, s_->lights);
@@ -138,15 +159,39 @@ dvec3 TruthSampler::area_integral(size_t k, const Ray& ray, const SurfaceHit& h)
     surface_of(*s_->scene, ray, h, &n, &m);
     const ShadeContext& ctx = s_->ctx;
     dvec3 V = view_vector(h.position, n, ctx.eye, ctx.view_dir, ctx.infinite_viewer);
-    int order = 0;
-    dvec3 c = integrate(s_->areas.at(k), m, h.position, n, V, ctx.options, s_->opt, s_->unconverged, &order);
     s_->integrals.fetch_add(1, std::memory_order_relaxed);
+    const AreaSource& a = s_->areas.at(k);
+    if (s_->area_casts.at(k)) {
+        // Visibility inside the integral: adaptive cells, a shadow ray per point of the light
+        // that faces the surface (elsewhere the point adds its ambient term alone).
+        const dvec3 P = h.position;
+        auto f = [&](double u, double v) {
+            double w;
+            PunctualLight l = a.base;
+            l.position = light_point(a, u, v, &w);
+            const bool faces = glm::dot(n, light_vector(l, P, n)) > 0.0;
+            const double visible = faces && !light_reaches(*s_->exact, l, P, h.geometric) ? 0.0 : 1.0;
+            return w * light_contribution(l, m, P, n, V, ctx.options, visible);
+        };
+        AdaptiveResult r = adaptive_integrate(a.shape == AreaShape::line ? 1 : 2, f, s_->opt.shadow_tolerance,
+                                              s_->opt.max_shadow_cells);
+        if (!r.converged) s_->unconverged.fetch_add(1);
+        s_->shadow_integrals.fetch_add(1, std::memory_order_relaxed);
+        s_->shadow_evaluations.fetch_add(r.evaluations, std::memory_order_relaxed);
+        size_t most = s_->most_cells.load();
+        while (r.cells > most && !s_->most_cells.compare_exchange_weak(most, r.cells)) {
+        }
+        return r.value;
+    }
+    int order = 0;
+    dvec3 c = integrate(a, m, h.position, n, V, ctx.options, s_->opt, s_->unconverged, &order);
     int seen = s_->highest.load();
     while (order > seen && !s_->highest.compare_exchange_weak(seen, order)) {
     }
     return c;
 }
 
+const ExactScene& TruthSampler::exact() const { return *s_->exact; }
 size_t TruthSampler::area_count() const { return s_->areas.size(); }
 size_t TruthSampler::area_light(size_t k) const { return s_->area_lights.at(k); }
 
@@ -158,7 +203,10 @@ dvec3 TruthSampler::colour(const Ray& ray, uint32_t* object) const {
     dvec3 n;
     Material m;
     surface_of(scene, ray, h, &n, &m);
-    dvec3 c = shade(s_->ctx, m, h.position, n);
+    ShadeContext ctx = s_->ctx;
+    ShadowRays rays(*s_->exact, scene, s_->lights, h.geometric);
+    if (s_->shadows) ctx.visibility = &rays;
+    dvec3 c = shade(ctx, m, h.position, n);
     for (size_t k = 0; k < s_->areas.size(); ++k) c += area_integral(k, ray, h);
     *object = h.object;
     return c;
@@ -195,6 +243,9 @@ dvec3 TruthSampler::pixel(int x, int y, int coverage_samples, uint32_t* object) 
 size_t TruthSampler::unconverged() const { return s_->unconverged.load(); }
 size_t TruthSampler::integrals() const { return s_->integrals.load(); }
 int TruthSampler::highest_order() const { return s_->highest.load(); }
+size_t TruthSampler::shadow_integrals() const { return s_->shadow_integrals.load(); }
+size_t TruthSampler::shadow_evaluations() const { return s_->shadow_evaluations.load(); }
+size_t TruthSampler::most_cells() const { return s_->most_cells.load(); }
 
 GroundTruth render_ground_truth(const Scene& scene, const TruthOptions& opt) {
     auto t0 = std::chrono::steady_clock::now();
@@ -236,6 +287,9 @@ GroundTruth render_ground_truth(const Scene& scene, const TruthOptions& opt) {
     out.stats.unconverged = sampler.unconverged();
     out.stats.integrals = sampler.integrals();
     out.stats.highest_order = sampler.highest_order();
+    out.stats.shadow_integrals = sampler.shadow_integrals();
+    out.stats.shadow_evaluations = sampler.shadow_evaluations();
+    out.stats.most_cells = sampler.most_cells();
     out.stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }

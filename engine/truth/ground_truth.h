@@ -7,6 +7,12 @@
 // computes that mean with tensor Gauss-Legendre rules of doubling order (8, 16, 32, ...) until two
 // successive orders differ by less than `tolerance` in every channel, so the result does not
 // depend on any sample pattern under test.
+//
+// Shadows (scene_has_shadows): a casting light reaches a point when a shadow ray says so
+// (truth/shadow_rays.h). For an area light that casts, the visibility of each point of the light
+// is inside the integral, which then has discontinuities; it is integrated adaptively instead
+// (truth/adaptive_quadrature.h) to `shadow_tolerance`. Lights that cast nothing are computed as
+// without shadows, with the same numbers.
 #pragma once
 
 #include <glint/image.h>
@@ -27,6 +33,11 @@ struct TruthOptions {
     int max_order_2d = 256;  // rect and disk lights (per axis)
     int threads = 0;         // 0: all cores
     int teapot_tessellation = 64;
+    // Area lights that cast: the adaptive integral's bound on the sum of its cells' error
+    // estimates, per channel of the unclamped colour (1/20 of a display step of 1/255), and the
+    // most cells it may use (then it counts as unconverged).
+    double shadow_tolerance = 2e-4;
+    size_t max_shadow_cells = 4096;
     // > 1: pixels on a silhouette (silhouette_mask) are supersampled with k x k stratified rays,
     // so the truth holds each edge pixel's coverage-weighted colour ("image" tolerance scope).
     // 1: one ray through each pixel centre.
@@ -39,6 +50,9 @@ struct TruthStats {
     size_t unconverged = 0; // area-light integrals that hit the maximum order
     size_t integrals = 0;
     int highest_order = 0;
+    size_t shadow_integrals = 0;   // of `integrals`: adaptive ones (area lights that cast)
+    size_t shadow_evaluations = 0; // their integrand evaluations (a shadow ray each where N.L > 0)
+    size_t most_cells = 0;         // the most cells one adaptive integral used
 };
 
 struct GroundTruth {
@@ -62,6 +76,8 @@ public:
     SurfaceHit hit(const Ray& ray) const;
     dvec3 area_integral(size_t k, const Ray& ray, const SurfaceHit& hit) const;
     size_t area_count() const;
+    // The exact surfaces it traces (for shadow rays: truth/shadow_rays.h).
+    const ExactScene& exact() const;
     size_t area_light(size_t k) const;
     // Pixel (x, y) as render_ground_truth gives it: clamped, through the centre, or averaged over
     // k x k stratified rays when coverage_samples = k > 1; *object is the centre ray's object.
@@ -69,6 +85,9 @@ public:
     size_t unconverged() const;
     size_t integrals() const;
     int highest_order() const;
+    size_t shadow_integrals() const;
+    size_t shadow_evaluations() const;
+    size_t most_cells() const;
 
 private:
     struct State;

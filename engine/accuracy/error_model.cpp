@@ -8,10 +8,13 @@
 #include "scene/world.h"
 #include "truth/parallel.h"
 #include "truth/raycast.h"
+#include "truth/shadow_emulation.h"
+#include "truth/shadow_rays.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace glint {
 
@@ -56,11 +59,27 @@ ErrorModel predict_errors(const Scene& scene, int msaa, const ErrorModelOptions&
     ShadeContext ctx = shade_context(scene, lights);
     ctx.options.specular = true;
     for (const Light& l : scene.lights) model.fixed_lights += l.type == LightType::area ? 0 : 1;
+    // Shadows: the reference sees them exactly (shadow rays), the twin through the shadow maps the
+    // scene's own world gives (truth/shadow_emulation.h; every option is read against the maps of
+    // the scene as it is, not of the option's own tessellation).
+    const bool shadows = scene_has_shadows(scene);
+    ShadeContext twin_ctx = ctx;
+    std::unique_ptr<WorldMesh> shadow_world;
+    std::unique_ptr<ShadowEmulation> shadow_maps;
+    if (shadows) {
+        shadow_world = std::make_unique<WorldMesh>(build_world(scene));
+        shadow_maps = std::make_unique<ShadowEmulation>(plan_frame_shadows(scene, lights, shadow_world->positions),
+                                                        *shadow_world);
+        twin_ctx.visibility = shadow_maps.get();
+    }
 
     auto exact_colour = [&](const Ray& ray, const SurfaceHit& h) {
         bool back = glm::dot(h.geometric, ray.direction) > 0;
         dvec3 n = (r.two_sided && back) ? -h.normal : h.normal;
-        return shade(ctx, tinted(scene.materials[h.material], h.tint), h.position, n);
+        ShadeContext c = ctx;
+        ShadowRays rays(truth.exact(), scene, lights, h.geometric);
+        if (shadows) c.visibility = &rays;
+        return shade(c, tinted(scene.materials[h.material], h.tint), h.position, n);
     };
     auto trace = [&](double px, double py) {
         RaySample s;
@@ -220,7 +239,7 @@ ErrorModel predict_errors(const Scene& scene, int msaa, const ErrorModelOptions&
                 dvec3 ng = glm::cross(w.positions[i1] - w.positions[i0], w.positions[i2] - w.positions[i0]);
                 bool back = glm::dot(ng, ray.direction) > 0.0 && r.two_sided;
                 auto shade_at = [&](uint32_t material, dvec3 tint, dvec3 p, dvec3 n) {
-                    ShadeContext c = ctx;
+                    ShadeContext c = twin_ctx;
                     if (mode == Shading::gouraud) c.options.specular = r.gouraud_specular;
                     return shade(c, tinted(scene.materials[material], tint), p, back ? -n : n);
                 };
@@ -319,7 +338,13 @@ ErrorModel predict_errors(const Scene& scene, int msaa, const ErrorModelOptions&
                 Material m = tinted(scene.materials[h.material], h.tint);
                 dvec3 V = view_vector(h.position, nrm, ctx.eye, ctx.view_dir, ctx.infinite_viewer);
                 dvec3 c(0.0);
-                for (const PunctualLight& pl : pts) c += light_contribution(pl, m, h.position, nrm, V, ctx.options);
+                // Shadows: each sample's own hard shadow, exactly (the N copies against the soft one).
+                const bool casts = casts_shadows(scene, light);
+                for (const PunctualLight& pl : pts) {
+                    const bool faces = glm::dot(nrm, light_vector(pl, h.position, nrm)) > 0.0;
+                    const bool hidden = casts && faces && !light_reaches(truth.exact(), pl, h.position, h.geometric);
+                    c += light_contribution(pl, m, h.position, nrm, V, ctx.options, hidden ? 0.0 : 1.0);
+                }
                 sum += mean_abs(c, integral[i]);
             }
             le.options.push_back({area_light_sample_count(light, n), sum * model.weight});

@@ -2,6 +2,7 @@
 // integral) and in the CPU twin (shadow maps emulated texel by texel), held against answers worked
 // out by hand: a shadow's radius from the occluder's and the light's geometry, an occluded fraction
 // of a light from symmetry, an integral of an indicator from the area it covers. No Vulkan.
+#include "accuracy/error_model.h"
 #include "model/punctual.h"
 #include "model/shadow_maps.h"
 #include "model/tone_map.h"
@@ -349,6 +350,30 @@ TEST(ShadowEmulation, TwinShadowsPhongPerPixelAndGouraudOnlyAtVertices) {
             if (t == UINT32_MAX || w.face_objects[w.triangle_faces[t]] != 1u) continue;
             EXPECT_NEAR(gouraud.image.at(x, y)[0], lit, 1e-6);
         }
+}
+
+TEST(ShadowErrorModel, CoarseShadowMapsPredictMoreFloorError) {
+    // The floor is planar, so its Phong twin is exact but for the shadow map: the predicted error
+    // is the map's, and a 16^2 map's jagged edge costs more than a 2048^2 map's.
+    auto floor_phong_error = [](int resolution) {
+        Scene s = sphere_over_floor(1.0, directional_down());
+        s.render.shadows.filter = ShadowFilter::none;
+        s.render.shadows.resolution = resolution;
+        ErrorModelOptions o;
+        o.pixels = 2048;
+        o.levels = {8};
+        o.light_samples = {1};
+        o.image_scope = false; // silhouettes would add their coverage error to both
+        ErrorModel m = predict_errors(s, 1, o);
+        for (const ObjectOption& c : m.objects.at(1).options)
+            if (c.shading == Shading::phong) return c.error;
+        ADD_FAILURE() << "no Phong option for the floor";
+        return 0.0;
+    };
+    const double coarse = floor_phong_error(16), fine = floor_phong_error(2048);
+    std::printf("  floor Phong error predicted: 16^2 map %.4f/255, 2048^2 map %.4f/255\n", coarse, fine);
+    EXPECT_GT(coarse, 0.05);
+    EXPECT_GT(coarse, 4 * fine);
 }
 
 } // namespace

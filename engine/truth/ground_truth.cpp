@@ -4,9 +4,9 @@
 #include "model/texturing.h"
 #include "model/tone_map.h"
 #include "scene/camera.h"
+#include "truth/adaptive_quadrature.h"
 #include "truth/exact_surfaces.h"
 #include "truth/parallel.h"
-#include "truth/adaptive_quadrature.h"
 #include "truth/quadrature.h"
 #include "truth/shadow_rays.h"
 

@@ -25,7 +25,7 @@ set(GLINT_BROWSER_LAVAPIPE_TESTS "CheckReportBrowser.*")
 set(GLINT_LAVAPIPE_SUITES AutoQualityPerObject BenchmarkCli CheckCli CiRecipes Cli ConcaveFace
     DeterminismEnv ErrorModel FailureModes GltfTextureGolden GltfTextureGpu GoldenHelper HdrOutputs GoldenSuite
     LectureScenes/AutoQuality LightTiles LightingGpu MixedShading ModelCli ModelLights MotionCli MotionLecture
-    OutputSafety ProvenanceCli Render Orthographic RenderOutputs ResourceBudget Scenes/TiledRender
+    OutputSafety ProvenanceCli Render Orthographic RenderOutputs ResourceBudget Scenes/TiledRender ShadowTwinGpu
     Table/HostileCorpus TiledRenderStats ToneMapGpu VulkanContext)
 list(TRANSFORM GLINT_LAVAPIPE_SUITES APPEND ".*")
 list(JOIN GLINT_LAVAPIPE_SUITES ":" GLINT_LAVAPIPE_TESTS)

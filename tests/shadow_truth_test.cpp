@@ -8,6 +8,7 @@
 #include "model/tone_map.h"
 #include "scene/camera.h"
 #include "scene/world.h"
+#include "test_util.h"
 #include "truth/adaptive_quadrature.h"
 #include "truth/ground_truth.h"
 #include "truth/pipeline_reference.h"
@@ -350,6 +351,36 @@ TEST(ShadowEmulation, TwinShadowsPhongPerPixelAndGouraudOnlyAtVertices) {
             if (t == UINT32_MAX || w.face_objects[w.triangle_faces[t]] != 1u) continue;
             EXPECT_NEAR(gouraud.image.at(x, y)[0], lit, 1e-6);
         }
+}
+
+TEST(ShadowTwinGpu, EmulatedMapsMatchTheGpusAwayFromFaceEdges) {
+    // The GPU's depth pass and the emulation's rays store the same depths (float against double),
+    // so the shadowed images agree but at the few texels where a comparison is within rounding.
+    auto r = test::make_renderer();
+    ASSERT_TRUE(r);
+    for (ShadowFilter filter : {ShadowFilter::none, ShadowFilter::pcf, ShadowFilter::smooth}) {
+        Scene s = sphere_over_floor(1.0, point_at({0.8, 3.0, 0.5}));
+        s.render.shadows.filter = filter;
+        s.render.shadows.resolution = 256;
+        auto gpu = r->render_float(s);
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        WorldMesh w = build_world(s);
+        PipelineReference twin = render_pipeline_reference(s, w);
+        std::vector<uint8_t> edges = face_edge_mask(twin, w);
+        size_t pixels = 0, off = 0, dark = 0;
+        for (int y = 0; y < s.render.height; ++y)
+            for (int x = 0; x < s.render.width; ++x) {
+                if (edges[size_t(y) * s.render.width + x]) continue;
+                ++pixels;
+                const double d = std::abs(double(gpu->at(x, y)[0]) - double(twin.image.at(x, y)[0]));
+                off += d > 1e-3;
+                dark += twin.image.at(x, y)[0] < display_color(dvec3(kAmbientOnly + 1e-3), s.render).x;
+            }
+        std::printf("  filter %s: %zu of %zu pixels differ by more than 1e-3; %zu fully shadowed\n",
+                    shadow_filter_name(filter), off, pixels, dark);
+        EXPECT_GT(dark, 300u);
+        EXPECT_LT(double(off), 0.005 * double(pixels));
+    }
 }
 
 TEST(ShadowErrorModel, CoarseShadowMapsPredictMoreFloorError) {

@@ -27,9 +27,9 @@
 namespace glint {
 namespace {
 
-constexpr double kRadius = 0.5;                  // the occluding sphere's
+constexpr double kRadius = 0.5;                        // the occluding sphere's
 constexpr double kAmbientOnly = 0.3 * 0.1 + 0.3 * 0.2; // ka Ia_global + ka La on the floor
-constexpr double kFloorLit = kAmbientOnly + 0.6; // + kd Ld (N.L = 1): a light straight down
+constexpr double kFloorLit = kAmbientOnly + 0.6;       // + kd Ld (N.L = 1): a light straight down
 
 // A sphere of radius kRadius centred at height `height` over a 6 x 6 floor at y = 0, seen
 // obliquely; the floor's material is grey with ka 0.3, kd 0.6 and no specular term.
@@ -170,11 +170,13 @@ TEST(ShadowTruth, AdaptiveQuadratureIntegratesADiskIndicatorToItsTolerance) {
         EXPECT_LE(std::abs(r.value.x - exact), tol);
     }
     // A smooth integrand needs no refinement: x^2 y is exact for the 3-point rule.
-    AdaptiveResult smooth = adaptive_integrate(2, [](double s, double t) { return dvec3(s * s * t); }, 1e-12, 64);
+    AdaptiveResult smooth = adaptive_integrate(
+        2, [](double s, double t) { return dvec3(s * s * t); }, 1e-12, 64);
     EXPECT_NEAR(smooth.value.x, 1.0 / 6.0, 1e-15);
     EXPECT_EQ(smooth.cells, 1u); // the root, never split
     // 1D: a step at 1/3.
-    AdaptiveResult step = adaptive_integrate(1, [](double s, double) { return dvec3(s < 1.0 / 3.0); }, 1e-6, 4096);
+    AdaptiveResult step = adaptive_integrate(
+        1, [](double s, double) { return dvec3(s < 1.0 / 3.0); }, 1e-6, 4096);
     EXPECT_TRUE(step.converged);
     EXPECT_NEAR(step.value.x, 1.0 / 3.0, 1e-6);
 }

@@ -5,8 +5,7 @@
 
 namespace glint {
 
-ShadowEmulation::ShadowEmulation(ShadowPlan plan, const WorldMesh& world)
-    : plan_(std::move(plan)), bvh_(world) {
+ShadowEmulation::ShadowEmulation(ShadowPlan plan, const WorldMesh& world) : plan_(std::move(plan)), bvh_(world) {
     const int res = plan_.settings.resolution;
     tiles_per_side_ = (res + kEmulationTile - 1) / kEmulationTile;
     layers_.resize(plan_.layers.size());

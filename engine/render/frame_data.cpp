@@ -102,14 +102,7 @@ Result<FrameData> build_frame_data(const Scene& scene, const WorldMesh& w) {
                            std::to_string(kMaxDirectionalLights) + " directional, " + std::to_string(kMaxPointLights) +
                            " point lights and area samples, " + std::to_string(kMaxSpotLights) + " spot)");
     // Shadows: the layers each casting light reads (model/shadow_maps.h), around every surface.
-    if (scene_has_shadows(scene)) {
-        dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-        for (const dvec3& p : w.positions) {
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-        d.shadows = plan_shadows(scene, lights, lo, hi);
-    }
+    d.shadows = plan_frame_shadows(scene, lights, w.positions);
     for (size_t i = 0; i < lights.size(); ++i) {
         gpu::GlintLight g = pack_light(lights[i]);
         if (i < d.shadows.casters.size() && d.shadows.casters[i].first_layer >= 0) {

@@ -59,6 +59,26 @@ Result<SweepResult> run_sweep(Renderer& renderer, const Scene& scene, const Swee
     std::vector<int> samples = result.has_area_lights ? options.samples : std::vector<int>{0};
     if (levels.empty()) levels = {0};
     if (samples.empty()) samples = {0};
+    result.has_shadows = scene_has_shadows(scene);
+    std::vector<int> resolutions{0}, filters{-1};
+    std::vector<double> biases{-1};
+    if (result.has_shadows) {
+        if (!options.shadow_resolutions.empty()) resolutions = options.shadow_resolutions;
+        if (!options.shadow_filters.empty()) {
+            filters.clear();
+            for (ShadowFilter f : options.shadow_filters) filters.push_back(int(f));
+        }
+        if (!options.shadow_biases.empty()) biases = options.shadow_biases;
+    }
+    // The grid in a fixed order (shading, level, samples, resolution, filter, bias: the last varies
+    // fastest), so the CSV's rows come out the same way every run.
+    std::vector<Configuration> grid;
+    for (Shading shading : options.shadings)
+        for (int level : levels)
+            for (int n : samples)
+                for (int res : resolutions)
+                    for (int filter : filters)
+                        for (double bias : biases) grid.push_back({shading, level, n, res, filter, bias});
 
     Scene base = scene;
     base.render.msaa = 1; // the truth samples pixel centres; so do the configurations
@@ -70,33 +90,32 @@ Result<SweepResult> run_sweep(Renderer& renderer, const Scene& scene, const Swee
     result.truth_ms = truth.stats.ms;
     double covered = double(truth.stats.covered_pixels);
 
-    size_t total = options.shadings.size() * levels.size() * samples.size(), done = 0;
-    for (Shading shading : options.shadings)
-        for (int level : levels)
-            for (int n : samples) {
-                SweepPoint p;
-                p.config = {shading, level, n};
-                Scene s = apply_configuration(base, p.config);
-                if (Status st = renderer.prepare(s, Renderer::Target::rgba8); !st) return st.error();
-                if (auto warm = renderer.draw8(); !warm) return warm.error(); // pays the shader JIT
-                std::vector<double> times;
-                for (int f = 0; f < std::max(1, options.frames); ++f) {
-                    if (auto img = renderer.draw8(); !img) return img.error();
-                    times.push_back(renderer.stats().draw_ms);
-                }
-                p.median_ms = median(times);
-                auto img = renderer.render_float(s);
-                if (!img) return img.error();
-                ErrorSummary e = error_against_truth(*img, truth, options.exclude_silhouettes);
-                p.mean_error = e.mean;
-                p.max_error = e.max;
-                p.psnr = e.psnr;
-                p.ssim = e.ssim;
-                p.image_error = error_against_truth(*img, truth, false, false).mean;
-                p.work = work_estimate(s, covered);
-                result.points.push_back(p);
-                if (progress) progress(++done, total);
-            }
+    size_t total = grid.size(), done = 0;
+    for (const Configuration& config : grid) {
+        SweepPoint p;
+        p.config = config;
+        Scene s = apply_configuration(base, p.config);
+        if (Status st = renderer.prepare(s, Renderer::Target::rgba8); !st) return st.error();
+        if (auto warm = renderer.draw8(); !warm) return warm.error(); // pays the shader JIT
+        std::vector<double> times;
+        for (int f = 0; f < std::max(1, options.frames); ++f) {
+            if (auto img = renderer.draw8(); !img) return img.error();
+            times.push_back(renderer.stats().draw_ms);
+        }
+        p.median_ms = median(times);
+        auto img = renderer.render_float(s);
+        if (!img) return img.error();
+        ErrorSummary e = error_against_truth(*img, truth, options.exclude_silhouettes);
+        p.mean_error = e.mean;
+        p.max_error = e.max;
+        p.psnr = e.psnr;
+        p.ssim = e.ssim;
+        p.image_error = error_against_truth(*img, truth, false, false).mean;
+        p.work = work_estimate(s, covered);
+        p.shadow_work = shadow_work(s, covered);
+        result.points.push_back(p);
+        if (progress) progress(++done, total);
+    }
     mark_pareto(result.points);
     result.truth = std::move(truth);
     return result;

@@ -1,5 +1,6 @@
 // Speed against accuracy: a scene rendered in every configuration of a grid (shading mode x
-// tessellation level x area-light samples), each timed and measured against the ground truth.
+// tessellation level x area-light samples, and for a scene with shadows x shadow-map resolution x
+// filter x bias), each timed and measured against the ground truth.
 #pragma once
 
 #include "accuracy/configuration.h"
@@ -17,7 +18,12 @@ struct SweepOptions {
     std::vector<Shading> shadings{Shading::flat, Shading::gouraud, Shading::phong};
     std::vector<int> levels{4, 8, 16, 32, 64};
     std::vector<int> samples{1, 2, 4, 8, 16, 32};
-    int frames = 5; // timed warm frames per configuration (median reported)
+    // Shadow-map axes; empty keeps the scene's own setting (one point on that axis). They apply
+    // only when some light casts shadows (scene_has_shadows).
+    std::vector<int> shadow_resolutions; // texels per side, e.g. 256, 512, 1024, 2048
+    std::vector<ShadowFilter> shadow_filters;
+    std::vector<double> shadow_biases; // constant bias, texels
+    int frames = 5;                    // timed warm frames per configuration (median reported)
     bool exclude_silhouettes = true;
     TruthOptions truth;
 };
@@ -29,19 +35,20 @@ struct SweepPoint {
     double max_error = 0;   // in 1/255 units
     double image_error = 0; // mean abs error over every pixel, silhouettes against their coverage
     double psnr = 0, ssim = 0;
-    double work = 0;     // work_estimate()
-    bool pareto = false; // no other point is both faster and more accurate
+    double work = 0;        // work_estimate()
+    double shadow_work = 0; // its shadow-map share (shadow_work())
+    bool pareto = false;    // no other point is both faster and more accurate
 };
 
 struct SweepResult {
     std::vector<SweepPoint> points;
     double truth_ms = 0;
-    bool has_area_lights = false, has_procedural_shapes = false;
+    bool has_area_lights = false, has_procedural_shapes = false, has_shadows = false;
     GroundTruth truth; // at the scene's size, 1x, silhouettes with their coverage
 };
 
 // The grid collapses where a scene has nothing to vary (no area lights: samples; no procedural
-// shapes: levels). `progress(done, total)` is called after each configuration.
+// shapes: levels; no casting light: the shadow axes). `progress(done, total)` is called after each configuration.
 Result<SweepResult> run_sweep(Renderer& renderer, const Scene& scene, const SweepOptions& options,
                               const std::function<void(size_t, size_t)>& progress = {});
 

@@ -5,6 +5,7 @@
 #include "accuracy/auto_quality.h"
 #include "accuracy/sweep.h"
 #include "io/image_io.h"
+#include "model/shadow_maps.h"
 #include "report/chart.h"
 #include "scene/shading_names.h"
 
@@ -25,6 +26,12 @@ const std::vector<OptionSpec> kOwnSpecs = {
     {"--shadings", "", "LIST", "comma-separated, default flat,gouraud,phong"},
     {"--levels", "", "LIST", "tessellation levels, default 4,8,16,32,64 (sphere: 2L x L)"},
     {"--samples", "", "LIST", "area-light samples, default 1,2,4,8,16,32"},
+    {"--shadow-resolutions", "", "LIST",
+     "shadow-map resolutions (texels per side, 16..8192), e.g. 256,512,1024,2048; default the scene's own (only "
+     "when some light casts shadows)"},
+    {"--shadow-filters", "", "LIST", "shadow filters, e.g. none,pcf,smooth; default the scene's own"},
+    {"--shadow-biases", "", "LIST",
+     "constant shadow biases in texels (0..100), e.g. 0,0.5,1,4; default the scene's own"},
     {"--frames", "", "K", "timed warm frames per configuration (median), default 5"},
     {"--title", "", "TEXT", "chart title (default: the scene file)"},
     {"--auto", "", "LIST", "also chart --quality auto's per-object choice at these tolerances (1/255), e.g. 1,2"},
@@ -56,7 +63,8 @@ int run_sweep(const std::vector<std::string>& argv) {
     const Args& args = *parsed;
     if (args.help) {
         std::fputs(format_help("glint sweep SCENE --out DIR [options]",
-                               "Renders SCENE in every shading mode x tessellation level x area-light sample count, "
+                               "Renders SCENE in every shading mode x tessellation level x area-light sample count "
+                               "(x shadow-map resolution x filter x bias, when its lights cast shadows), "
                                "times each configuration (median of warm frames; render + readback of RGBA8), "
                                "measures its error against the ground truth (mean abs in 1/255 units, RGB, "
                                "silhouette pixels excluded), and writes sweep.csv and an error-vs-time chart with "
@@ -84,6 +92,37 @@ int run_sweep(const std::vector<std::string>& argv) {
         auto l = int_list("--samples", *v, 1, 4096);
         if (!l) return report_usage(l.error());
         options.samples = *l;
+    }
+    if (auto v = args.get("--shadow-resolutions")) {
+        auto l = int_list("--shadow-resolutions", *v, kMinShadowResolution, kMaxShadowResolution);
+        if (!l) return report_usage(l.error());
+        options.shadow_resolutions = *l;
+    }
+    if (auto v = args.get("--shadow-filters")) {
+        std::stringstream ss(*v);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            ShadowFilter f = ShadowFilter::none;
+            bool known = false;
+            for (ShadowFilter c : {ShadowFilter::none, ShadowFilter::pcf, ShadowFilter::smooth})
+                if (item == shadow_filter_name(c)) {
+                    f = c;
+                    known = true;
+                }
+            if (!known)
+                return report_usage(
+                    input_error("--shadow-filters: expected a list of none | pcf | smooth, got '" + item + "'"));
+            options.shadow_filters.push_back(f);
+        }
+    }
+    if (auto v = args.get("--shadow-biases")) {
+        std::stringstream ss(*v);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            auto b = parse_double(item, "--shadow-biases", 0.0, kMaxShadowBias);
+            if (!b) return report_usage(b.error());
+            options.shadow_biases.push_back(*b);
+        }
     }
     if (auto v = args.get("--frames")) {
         auto n = parse_int(*v, "--frames", 1, 1000);
@@ -120,12 +159,24 @@ int run_sweep(const std::vector<std::string>& argv) {
     if (!result) return check_validation((*renderer)->validation_messages(), report(result.error()));
 
     std::ostringstream csv;
+    // The shadow columns hold the setting each row rendered with (the scene's own where the axis
+    // was not swept) and are empty when no light casts.
     csv << "shading,level,area_samples,median_ms,mean_error_255,max_error_255,psnr_db,ssim,work,pareto,image_error_"
-           "255\n";
-    for (const SweepPoint& p : result->points)
+           "255,shadow_resolution,shadow_filter,shadow_bias,shadow_work\n";
+    for (const SweepPoint& p : result->points) {
         csv << shading_name(p.config.shading) << "," << p.config.tessellation << "," << p.config.area_samples << ","
             << p.median_ms << "," << p.mean_error << "," << p.max_error << "," << p.psnr << "," << p.ssim << ","
-            << p.work << "," << (p.pareto ? 1 : 0) << "," << p.image_error << "\n";
+            << p.work << "," << (p.pareto ? 1 : 0) << "," << p.image_error << ",";
+        if (result->has_shadows) {
+            const ShadowSettings& own = scene->render.shadows;
+            csv << (p.config.shadow_resolution > 0 ? p.config.shadow_resolution : own.resolution) << ","
+                << shadow_filter_name(p.config.shadow_filter >= 0 ? ShadowFilter(p.config.shadow_filter) : own.filter)
+                << "," << (p.config.shadow_bias >= 0 ? p.config.shadow_bias : own.bias) << "," << p.shadow_work;
+        } else {
+            csv << ",,,";
+        }
+        csv << "\n";
+    }
     Chart chart;
     chart.title = args.get("--title").value_or(std::filesystem::path(args.positional[0]).filename().string()) +
                   ": error vs frame time (" + std::to_string(scene->render.width) + "x" +

@@ -1,5 +1,6 @@
 #include "accuracy/auto_quality.h"
 
+#include "model/shadow_maps.h"
 #include "scene/area_light.h"
 #include "scene/tessellation_level.h"
 
@@ -229,8 +230,67 @@ Scene apply_choice(const Scene& scene, const AutoQualityChoice& c) {
         s.objects[o].shape = retessellate(scene.objects[o].shape, c.objects[o].level);
     }
     for (const LightChoice& l : c.lights) s.lights[l.light] = with_sample_count(scene.lights[l.light], l.samples);
+    if (c.shadows) {
+        s.render.shadows.resolution = c.shadow_resolution;
+        s.render.shadows.filter = c.shadow_filter;
+    }
     return s;
 }
+
+namespace {
+
+struct Candidate {
+    ErrorModel model;
+    Plan plan;
+    bool met = false;
+    double shadow_work = 0; // the shadow passes and lookups, for this plan
+    double total() const { return plan.work + shadow_work; }
+};
+
+// The 1x and (image scope) 4x MSAA plans for `scene` as it stands: the cheapest that meets the
+// target, else the most accurate.
+Candidate plan_scene(const Scene& scene, const AutoQualityOptions& opt, const ErrorModelOptions& mo, double target,
+                     double image_pixels) {
+    std::vector<int> msaas{1};
+    if (opt.image_scope && opt.try_msaa) msaas.push_back(4);
+    std::vector<Candidate> candidates;
+    for (int msaa : msaas) {
+        // MSAA's own work (kMsaaWorkPerPixel per pixel) is a floor under any 4x plan: when the
+        // 1x plan meets E for less, 4x cannot be cheaper, and is not predicted at all.
+        if (msaa == 4 && candidates[0].met && candidates[0].plan.work <= kMsaaWorkPerPixel * image_pixels) break;
+        Candidate c{predict_errors(scene, msaa, mo), {}, false, 0};
+        c.plan = cheapest_under(c.model, target, image_pixels, &c.met);
+        candidates.push_back(std::move(c));
+    }
+    size_t pick = 0;
+    for (size_t i = 1; i < candidates.size(); ++i) {
+        const Candidate &a = candidates[pick], &b = candidates[i];
+        if ((b.met && !a.met) || (b.met == a.met && (b.met ? b.plan.work < a.plan.work : b.plan.error < a.plan.error)))
+            pick = i;
+    }
+    return std::move(candidates[pick]);
+}
+
+// The shadow term of a plan: every layer draws the plan's triangles, every casting light is
+// looked up at the plan's evaluation points.
+double plan_shadow_work(const ErrorModel& m, const Plan& p, const ShadowLayerCount& layers, int resolution,
+                        ShadowFilter filter) {
+    double triangles = 0, points = 0;
+    for (size_t o = 0; o < m.objects.size(); ++o) {
+        const ObjectOption& c = m.objects[o].options[p.object_option[o]];
+        triangles += c.triangles;
+        points += per_light(c, m.msaa);
+    }
+    return shadow_pass_work(layers, resolution, filter, triangles, points);
+}
+
+struct ShadowCandidate {
+    int resolution = 0;
+    ShadowFilter filter = ShadowFilter::pcf;
+    double pass_work = 0; // the layers' work alone (no lookups): the order of the search
+};
+
+} // namespace
 
 Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene, const AutoQualityOptions& opt) {
     auto t0 = Clock::now();
@@ -239,40 +299,71 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
     ErrorModelOptions mo = opt.model;
     mo.image_scope = opt.image_scope;
 
-    std::vector<int> msaas{1};
-    if (opt.image_scope && opt.try_msaa) msaas.push_back(4);
-    struct Candidate {
-        ErrorModel model;
-        Plan plan;
-        bool met;
-    };
-    std::vector<Candidate> candidates;
-    for (int msaa : msaas) {
-        // MSAA's own work (kMsaaWorkPerPixel per pixel) is a floor under any 4x plan: when the
-        // 1x plan meets E for less, 4x cannot be cheaper, and is not predicted at all.
-        if (msaa == 4 && candidates[0].met && candidates[0].plan.work <= kMsaaWorkPerPixel * image_pixels) break;
-        Candidate c{predict_errors(scene, msaa, mo), {}, false};
-        c.plan = cheapest_under(c.model, target, image_pixels, &c.met);
-        candidates.push_back(std::move(c));
-    }
-    // The cheapest that meets the target; else the most accurate.
-    size_t pick = 0;
-    for (size_t i = 1; i < candidates.size(); ++i) {
-        const Candidate &a = candidates[pick], &b = candidates[i];
-        if ((b.met && !a.met) || (b.met == a.met && (b.met ? b.plan.work < a.plan.work : b.plan.error < a.plan.error)))
-            pick = i;
-    }
-    Candidate& chosen = candidates[pick];
-    const ErrorModel& m = chosen.model;
+    // Without shadows (or with no shadow settings to choose from) one plan; with them one per
+    // (resolution, filter), cheapest shadow passes first, stopping when no later candidate can
+    // beat the best total (its passes alone plus the least work any plan can have exceed it).
+    const bool shadows = scene_has_shadows(scene) && !opt.shadow_resolutions.empty() && !opt.shadow_filters.empty();
+    Scene planned = scene;
+    Candidate chosen;
     AutoQualityChoice out;
+    if (!shadows) {
+        chosen = plan_scene(scene, opt, mo, target, image_pixels);
+    } else {
+        const ShadowLayerCount layers = count_shadow_layers(scene);
+        std::vector<ShadowCandidate> shadow_options;
+        for (int r : opt.shadow_resolutions)
+            for (ShadowFilter f : opt.shadow_filters)
+                shadow_options.push_back({r, f, shadow_pass_work(layers, r, f, 0, 0)});
+        std::stable_sort(shadow_options.begin(), shadow_options.end(),
+                         [](const ShadowCandidate& a, const ShadowCandidate& b) { return a.pass_work < b.pass_work; });
+        bool have = false;
+        double least_plan_work = 1e300;
+        std::string passed;
+        for (const ShadowCandidate& sc : shadow_options) {
+            if (have && chosen.met && sc.pass_work + least_plan_work >= chosen.total()) break;
+            Scene s = scene;
+            s.render.shadows.resolution = sc.resolution;
+            s.render.shadows.filter = sc.filter;
+            Candidate c = plan_scene(s, opt, mo, target, image_pixels);
+            c.shadow_work = plan_shadow_work(c.model, c.plan, layers, sc.resolution, sc.filter);
+            // The least work any plan can have (lambda 0: every option at its cheapest) bounds
+            // every later candidate's object work from below.
+            least_plan_work = std::min(least_plan_work, plan_for(c.model, 0.0, image_pixels).work);
+            ++out.shadow_candidates;
+            const bool better =
+                !have || (c.met && !chosen.met) ||
+                (c.met == chosen.met && (c.met ? c.total() < chosen.total() : c.plan.error < chosen.plan.error));
+            char buf[128];
+            if (better) {
+                if (have)
+                    std::snprintf(buf, sizeof buf, "%s%d %s (%s)", passed.empty() ? "" : ", ", out.shadow_resolution,
+                                  shadow_filter_name(out.shadow_filter), chosen.met ? "more work" : "misses E");
+                if (have) passed += buf;
+                chosen = std::move(c);
+                planned = s;
+                out.shadow_resolution = sc.resolution;
+                out.shadow_filter = sc.filter;
+                have = true;
+            } else {
+                std::snprintf(buf, sizeof buf, "%s%d %s (%s)", passed.empty() ? "" : ", ", sc.resolution,
+                              shadow_filter_name(sc.filter), c.met ? "more work" : "misses E");
+                passed += buf;
+            }
+        }
+        out.shadows = true;
+        out.shadow_work = chosen.shadow_work;
+        out.shadow_why = passed.empty() ? "the only candidate" : "passed over: " + passed;
+    }
+    const ErrorModel& m = chosen.model;
     out.msaa = m.msaa;
     out.met = chosen.met;
     out.predict_ms = ms_since(t0);
 
     // The most accurate plan and the cheapest uniform one, for the report.
     {
+        // Both at the chosen shadow settings, so the percentages compare like with like.
         Plan most = plan_for(m, 1e15, image_pixels);
-        out.most_accurate_work = most.work;
+        out.most_accurate_work = most.work + chosen.shadow_work;
         for (Shading sh : {Shading::flat, Shading::gouraud, Shading::phong})
             for (int level : mo.levels)
                 for (size_t ls = 0; ls < (m.lights.empty() ? 1 : mo.light_samples.size()); ++ls) {
@@ -290,8 +381,9 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
                     if (!ok) continue;
                     p.light_option.assign(m.lights.size(), ls);
                     evaluate(m, p, image_pixels);
-                    if (p.error <= target && (out.uniform_work == 0 || p.work < out.uniform_work)) {
-                        out.uniform_work = p.work;
+                    if (p.error <= target &&
+                        (out.uniform_work == 0 || p.work + chosen.shadow_work < out.uniform_work)) {
+                        out.uniform_work = p.work + chosen.shadow_work;
                         out.uniform_label =
                             configuration_label({sh, level, m.lights.empty() ? 0 : m.lights[0].options[ls].samples});
                     }
@@ -299,7 +391,7 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
     }
 
     auto t_verify = Clock::now();
-    std::vector<dvec3> truth = sampled_truth(scene, m, mo);
+    std::vector<dvec3> truth = sampled_truth(planned, m, mo);
     Plan plan = chosen.plan;
     auto fill = [&] {
         out.objects.clear();
@@ -326,7 +418,10 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
             out.lights.push_back({m.lights[l].light, m.lights[l].options[plan.light_option[l]].samples,
                                   m.lights[l].options[plan.light_option[l]].error});
         out.predicted = plan.error;
-        out.work = plan.work;
+        out.work = plan.work + (out.shadows ? plan_shadow_work(m, plan, count_shadow_layers(planned),
+                                                               out.shadow_resolution, out.shadow_filter)
+                                            : 0.0);
+        if (out.shadows) out.shadow_work = out.work - plan.work;
     };
     fill();
     for (;;) {
@@ -379,6 +474,13 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
         std::snprintf(buf, sizeof buf, "\n  %s: %s%s, predicted %.3f/255, measured %.3f/255 (%s)", c.name.c_str(),
                       shading_name(c.shading), c.level > 0 ? (" L" + std::to_string(c.level)).c_str() : "", c.predicted,
                       c.measured, c.why.c_str());
+        out.reason += buf;
+    }
+    if (out.shadows) {
+        char buf[512];
+        std::snprintf(buf, sizeof buf, "\n  shadows: %d texels, %s filter, work ~%.1f ms (%zu candidate(s); %s)",
+                      out.shadow_resolution, shadow_filter_name(out.shadow_filter), out.shadow_work * kUnitMs,
+                      out.shadow_candidates, out.shadow_why.c_str());
         out.reason += buf;
     }
     for (const LightChoice& l : out.lights) {

@@ -11,6 +11,14 @@
 // rendered once at full size and verified at the sampled pixels against the truth there; if it
 // fails, the object with the largest measured error moves to its next more accurate option and
 // the frame is rendered again (at most max_repairs times). The verified render is returned.
+//
+// Shadows: when some light casts, the frame's shadow-map resolution and filter are chosen too.
+// Each (resolution, filter) candidate is predicted as a whole (the error model runs on the scene
+// with that setting, so its shadow-map error is in every option it predicts) and planned as
+// above; the frame's work adds the shadow passes and lookups (configuration.h's shadow weights).
+// Candidates are visited cheapest shadow work first and the search stops once no later one can
+// beat the best total; the least total work that meets the target wins (ties: the earlier
+// candidate), so the choice is deterministic. The scene's bias, slope bias and area sharing stay.
 #pragma once
 
 #include "accuracy/configuration.h"
@@ -29,6 +37,9 @@ struct AutoQualityOptions {
     double margin = 0.8;     // the prediction must reach tolerance * margin
     int max_repairs = 3;
     bool try_msaa = true; // image scope: consider 4x MSAA where it is the cheapest way to meet E
+    // With shadows: the shadow-map settings considered (empty: keep the scene's own).
+    std::vector<int> shadow_resolutions{256, 512, 1024, 2048};
+    std::vector<ShadowFilter> shadow_filters{ShadowFilter::none, ShadowFilter::pcf, ShadowFilter::smooth};
     ErrorModelOptions model;
 };
 
@@ -52,8 +63,16 @@ struct AutoQualityChoice {
     std::vector<ObjectChoice> objects;
     std::vector<LightChoice> lights;
     int msaa = 1;
-    double predicted = 0; // sum of the chosen options' predicted errors
-    double measured = 0;  // the verified render at the sampled pixels
+    // Shadow maps (only when the scene has shadows; otherwise shadows is false and the scene's own
+    // settings are kept).
+    bool shadows = false;
+    int shadow_resolution = 0;
+    ShadowFilter shadow_filter = ShadowFilter::pcf;
+    double shadow_work = 0;       // the shadow passes' and lookups' share of `work`
+    size_t shadow_candidates = 0; // (resolution, filter) pairs predicted
+    std::string shadow_why;       // the cheaper shadow settings passed over, and why
+    double predicted = 0;         // sum of the chosen options' predicted errors
+    double measured = 0;          // the verified render at the sampled pixels
     double work = 0;
     double uniform_work = 0; // cheapest uniform configuration predicted to meet E (0: none)
     std::string uniform_label;
@@ -68,7 +87,8 @@ struct AutoQualityChoice {
 
 Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene, const AutoQualityOptions& options);
 
-// The scene with the choice applied (per-object shading and shape, per-light samples, msaa).
+// The scene with the choice applied (per-object shading and shape, per-light samples, msaa, and
+// the shadow maps' resolution and filter when the choice has shadows).
 Scene apply_choice(const Scene& scene, const AutoQualityChoice& choice);
 
 } // namespace glint

@@ -35,3 +35,10 @@ glint_warnings(glint_diff_bench)
 add_executable(glint_scaling scaling.cpp)
 target_link_libraries(glint_scaling PRIVATE glint_internal)
 glint_warnings(glint_scaling)
+
+# What one shadow-casting light costs against the same frame without shadows, per light type
+# (issue 14; docs/shadow-speed.md).
+add_executable(glint_shadow_bench shadow_bench.cpp)
+target_link_libraries(glint_shadow_bench PRIVATE glint_internal benchmark::benchmark)
+target_compile_definitions(glint_shadow_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+glint_warnings(glint_shadow_bench)

@@ -55,7 +55,7 @@ ShadowLayerCount count_shadow_layers(const Scene& scene);
 // filter (none 1, pcf 9, smooth 16). Fitted by bench/fit_shadow_work.py to glint_shadow_bench,
 // each frame against its shadowless peer in the same run (docs/shadow-speed.md). 0 when no light
 // casts.
-inline constexpr double kShadowTexel = 0.06, kShadowTriangle = 2.0, kShadowLookup = 10.0, kShadowTap = 0.5;
+inline constexpr double kShadowTexel = 0.023, kShadowTriangle = 23.0, kShadowLookup = 2.5, kShadowTap = 0.11;
 double shadow_work(const Scene& configured, double covered_pixels);
 // The same term from its parts: `triangles` drawn into every layer, `evaluations_per_light`
 // lighting evaluations of each casting light.

@@ -300,8 +300,9 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
     mo.image_scope = opt.image_scope;
 
     // Without shadows (or with no shadow settings to choose from) one plan; with them one per
-    // (resolution, filter), cheapest shadow passes first, stopping when no later candidate can
-    // beat the best total (its passes alone plus the least work any plan can have exceed it).
+    // (resolution, filter), cheapest shadow layers first, skipping a candidate that cannot beat the
+    // best total: the least work any plan can have plus the candidate's shadow term at the fewest
+    // triangles and evaluation points any plan can have is a lower bound on its total.
     const bool shadows = scene_has_shadows(scene) && !opt.shadow_resolutions.empty() && !opt.shadow_filters.empty();
     Scene planned = scene;
     Candidate chosen;
@@ -317,10 +318,13 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
         std::stable_sort(shadow_options.begin(), shadow_options.end(),
                          [](const ShadowCandidate& a, const ShadowCandidate& b) { return a.pass_work < b.pass_work; });
         bool have = false;
-        double least_plan_work = 1e300;
+        double least_plan_work = 1e300, least_triangles = 1e300, least_points = 1e300;
         std::string passed;
         for (const ShadowCandidate& sc : shadow_options) {
-            if (have && chosen.met && sc.pass_work + least_plan_work >= chosen.total()) break;
+            if (have && chosen.met &&
+                least_plan_work + shadow_pass_work(layers, sc.resolution, sc.filter, least_triangles, least_points) >=
+                    chosen.total())
+                continue;
             Scene s = scene;
             s.render.shadows.resolution = sc.resolution;
             s.render.shadows.filter = sc.filter;
@@ -329,7 +333,21 @@ Result<AutoQualityChoice> choose_quality(Renderer& renderer, const Scene& scene,
             // The least work any plan can have (lambda 0: every option at its cheapest) bounds
             // every later candidate's object work from below.
             least_plan_work = std::min(least_plan_work, plan_for(c.model, 0.0, image_pixels).work);
-            ++out.shadow_candidates;
+            // and the fewest triangles and evaluation points any plan can have bound its shadow
+            // term (every object at its option with the fewest, at 1x).
+            double triangles = 0, points = 0;
+            for (const ObjectErrors& oe : c.model.objects) {
+                double t = 1e300, q = 1e300;
+                for (const ObjectOption& op : oe.options) {
+                    t = std::min(t, op.triangles);
+                    q = std::min(q, per_light(op, 1));
+                }
+                triangles += oe.options.empty() ? 0.0 : t;
+                points += oe.options.empty() ? 0.0 : q;
+            }
+            least_triangles = std::min(least_triangles, triangles);
+            least_points = std::min(least_points, points);
+            ++out.shadow_candidates; // predicted
             const bool better =
                 !have || (c.met && !chosen.met) ||
                 (c.met == chosen.met && (c.met ? c.total() < chosen.total() : c.plan.error < chosen.plan.error));

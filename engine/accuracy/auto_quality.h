@@ -16,9 +16,11 @@
 // Each (resolution, filter) candidate is predicted as a whole (the error model runs on the scene
 // with that setting, so its shadow-map error is in every option it predicts) and planned as
 // above; the frame's work adds the shadow passes and lookups (configuration.h's shadow weights).
-// Candidates are visited cheapest shadow work first and the search stops once no later one can
-// beat the best total; the least total work that meets the target wins (ties: the earlier
-// candidate), so the choice is deterministic. The scene's bias, slope bias and area sharing stay.
+// Candidates are visited cheapest shadow layers first; one whose lower bound (the least work any
+// plan can have, plus its shadow term at the fewest triangles and points any plan can have)
+// cannot beat the best total so far is not predicted. The least total work that meets the target
+// wins (ties: the earlier candidate), so the choice is deterministic. The scene's bias, slope bias and area sharing
+// stay.
 #pragma once
 
 #include "accuracy/configuration.h"

@@ -22,7 +22,7 @@ include(GoogleTest)
 # is not listed here fails there.
 set(GLINT_BROWSER_TESTS "HtmlReportBrowser.*")
 set(GLINT_BROWSER_LAVAPIPE_TESTS "CheckReportBrowser.*")
-set(GLINT_LAVAPIPE_SUITES AutoQualityPerObject BenchmarkCli CheckCli CiRecipes Cli ConcaveFace
+set(GLINT_LAVAPIPE_SUITES AutoQualityPerObject BenchmarkCli ShadowAutoQuality ShadowSweep ShadowSweepCli CheckCli CiRecipes Cli ConcaveFace
     DeterminismEnv ErrorModel FailureModes GltfTextureGolden GltfTextureGpu GoldenHelper HdrOutputs GoldenSuite
     LectureScenes/AutoQuality LightTiles LightingGpu MixedShading ModelCli ModelLights MotionCli MotionLecture
     OutputSafety ProvenanceCli Render Orthographic RenderOutputs ResourceBudget Scenes/TiledRender

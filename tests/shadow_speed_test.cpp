@@ -211,6 +211,25 @@ TEST_F(ShadowSweepCli, WritesOneRowPerShadowSettingWithItsColumns) {
     EXPECT_EQ(settings, (std::set<std::string>{"32,none", "32,smooth", "128,none", "128,smooth"}));
 }
 
+TEST_F(ShadowSweepCli, AutoRowCarriesTheChosenShadowSettings) {
+    test::CliRun r =
+        test::run_cli("sweep " + test::source_path("scenes/shadows_coarse_none.json") + " --out " +
+                      (dir / "sw").string() + " --size 32x32 --shadings phong --levels 8 --frames 1 --auto 2 -q");
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream csv(dir / "sw" / "sweep.csv");
+    std::string line, last;
+    while (std::getline(csv, line)) last = line;
+    ASSERT_EQ(last.rfind("auto 2,", 0), 0u) << last;
+    size_t p = last.size();
+    for (int k = 0; k < 4; ++k) p = last.rfind(',', p - 1);
+    const std::string tail = last.substr(p + 1); // resolution,filter,bias,shadow_work
+    const std::string resolution = tail.substr(0, tail.find(','));
+    EXPECT_TRUE(resolution == "256" || resolution == "512" || resolution == "1024" || resolution == "2048") << last;
+    const std::string filter =
+        tail.substr(resolution.size() + 1, tail.find(',', resolution.size() + 1) - resolution.size() - 1);
+    EXPECT_TRUE(filter == "none" || filter == "pcf" || filter == "smooth") << last;
+}
+
 TEST_F(ShadowSweepCli, RejectsAnUnknownFilterAndAResolutionOutOfRange) {
     const std::string scene = test::source_path("scenes/shadows_coarse_none.json");
     test::CliRun bad =

@@ -218,7 +218,12 @@ int run_sweep(const std::vector<std::string>& argv) {
         chart.points.push_back({ms, std::max(err.mean, 1e-3), 3, label, false});
         csv << "auto " << e << ",per-object,," << ms << ","
             << error_against_truth(c->image, result->truth, true, false).mean << ",,,," << c->work << ",,"
-            << error_against_truth(c->image, result->truth, false, false).mean << "\n";
+            << error_against_truth(c->image, result->truth, false, false).mean << ",";
+        if (c->shadows)
+            csv << c->shadow_resolution << "," << shadow_filter_name(c->shadow_filter) << ","
+                << scene->render.shadows.bias << "," << c->shadow_work << "\n";
+        else
+            csv << ",,,\n";
         if (!quiet) std::printf("auto %g: %.2f ms, error %.3f/255 (%s)\n", e, ms, err.mean, c->reason.c_str());
     }
     std::filesystem::path dir(*out);

@@ -69,7 +69,10 @@ TEST(PublicApi, EverySceneTheLoadersAcceptPassesValidation) {
     size_t checked = 0;
     for (const char* dir : {"scenes", "tests/data/gltf", "tests/data/obj"})
         for (const auto& e : fs::recursive_directory_iterator(test::source_path(dir))) {
-            if (!e.is_regular_file() || !is_scene_file(e.path()) || e.path().filename() == "gallery.json") continue;
+            // Gallery files (gallery.json, shadows_gallery.json) list scenes; they are not scenes.
+            if (!e.is_regular_file() || !is_scene_file(e.path()) ||
+                e.path().filename().string().ends_with("gallery.json"))
+                continue;
             auto scene = load_scene_file(e.path());
             ASSERT_TRUE(scene.ok()) << scene.error().message;
             Status s = validate_scene(*scene);

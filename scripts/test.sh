@@ -91,8 +91,9 @@ phase "ASan tests"
 # exit are listed in tests/lsan.supp. Left out under the sanitizers (they ran in the Release build
 # above): the tests that only orchestrate many CLI processes over code the other tests already
 # run under ASan (the determinism grid, the shard and CI-recipe runs, the browser reports), which
-# would take a third of CI's time at ASan's speed.
-asan_skip='DeterminismEnv|CiRecipes|CheckReportBrowser|HtmlReportBrowser|CheckCli.ShardsPartition|CheckCli.FourConcurrentShards'
+# would take a third of CI's time at ASan's speed; and the shadow accuracy targets, whose long
+# integrated-area-light truths run code that ShadowTruth's small cases run under ASan.
+asan_skip='DeterminismEnv|CiRecipes|CheckReportBrowser|HtmlReportBrowser|CheckCli.ShardsPartition|CheckCli.FourConcurrentShards|ShadowAccuracy'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -E "$asan_skip"

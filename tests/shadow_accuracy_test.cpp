@@ -6,6 +6,7 @@
 // disagree there with or without shadows); the same numbers without shadows are printed as the
 // baseline, so what the maps add is visible.
 #include "scene/area_light.h"
+#include "shadow_charts.h"
 #include "test_util.h"
 #include "truth/ground_truth.h"
 
@@ -26,7 +27,7 @@ Scene sphere_and_floor() {
     s.camera.eye = {0, 3.2, 6};
     s.camera.target = {0, 0.6, 0};
     s.camera.fov_y_deg = 45;
-    s.render.width = s.render.height = 384;
+    s.render.width = s.render.height = 320;
     s.global_ambient = dvec3(0.08);
     Material floor_material;
     floor_material.ka = floor_material.kd = dvec3(0.7);
@@ -104,8 +105,8 @@ Scene nine_points(const Scene& with_panel) {
 }
 
 struct Error {
-    double mean = 0;     // in 1/255
-    double over8 = 0;    // share of compared pixels off by more than 8/255
+    double mean = 0;  // in 1/255
+    double over8 = 0; // share of compared pixels off by more than 8/255
     size_t pixels = 0;
 };
 
@@ -169,6 +170,43 @@ TEST(ShadowAccuracy, AThreeByThreeAreaLightMeetsTheTargetAgainstItsNineExactShad
     Scene shared = s;
     shared.render.shadows.area = AreaShadows::shared;
     measure(shared, nine_points(shared), "3x3 area shared vs 9 exact");
+}
+
+// Banding: an area light of n x n samples, each casting its own hard shadow, bands its penumbra
+// into n^2 steps; against the integrated light (the truth: visibility inside the integral) the
+// error falls as n grows. A grid's steps are 1/n of the penumbra wide, so the error falls about
+// as 1/n (first order in samples per axis).
+TEST(ShadowAccuracy, AreaLightBandingFallsWithTheSampleCount) {
+    Scene s = sphere_and_floor();
+    s.render.width = s.render.height = 128;
+    s.lights = {panel()};
+    s.render.shadows.all = true;
+    GroundTruth truth = render_ground_truth(s);
+    std::printf("banding: samples per axis -> error against the integrated area light (per sample, pcf)\n");
+    auto r = make_renderer();
+    const int counts[5] = {1, 2, 3, 4, 8};
+    double mean[5];
+    for (int i = 0; i < 5; ++i) {
+        Scene v = s;
+        v.lights[0].samples_u = v.lights[0].samples_v = counts[i];
+        auto img = r->render(v);
+        ASSERT_TRUE(img);
+        Error e = compare(*img, truth);
+        mean[i] = e.mean;
+        std::printf("  %d -> mean %.3f/255, %.2f%% over 8/255\n", counts[i], e.mean, 100 * e.over8);
+    }
+    Chart chart{"Area light banding against samples per axis", "samples per axis",
+                "mean error against the integrated light (1/255)"};
+    chart.series = {"per-sample shadow maps"};
+    chart.highlight_name = "";
+    chart.join_series = true;
+    for (int i = 0; i < 5; ++i) chart.points.push_back({double(counts[i]), mean[i], 0, "", false});
+    test::write_chart_if_asked("area_banding_vs_samples", chart);
+    const double order = std::log(mean[1] / mean[4]) / std::log(8.0 / 2.0);
+    std::printf("  order (2 -> 8 per axis): %.2f\n", order);
+    for (int i = 1; i < 5; ++i) EXPECT_LT(mean[i], mean[i - 1]);
+    EXPECT_GT(order, 0.5);
+    EXPECT_EQ(r->validation_messages(), 0u);
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 #include "render/frame_data.h"
 #include "scene/camera.h"
 #include "scene/world.h"
+#include "shadow_charts.h"
 #include "test_util.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -283,6 +284,14 @@ TEST(ShadowFailureModes, AcneAgainstBias) {
         share_at[i] = double(c.acne) / double(c.lit);
         std::printf("  %.2f -> %.4f\n", biases[i], share_at[i]);
     }
+    Chart chart{"Acne against bias (256 texels, filter none)", "constant bias (texels, slope bias 0)",
+                "share of lit floor wrongly shadowed"};
+    chart.log_x = chart.log_y = false;
+    chart.series = {"measured"};
+    chart.highlight_name = "";
+    chart.join_series = true;
+    for (int i = 0; i < 6; ++i) chart.points.push_back({biases[i], share_at[i], 0, "", false});
+    test::write_chart_if_asked("acne_vs_bias", chart);
     EXPECT_GT(share_at[0], 0.2); // bias 0: acne over a good part of the floor
     EXPECT_EQ(share_at[4], 0.0); // one texel: none
     EXPECT_EQ(share_at[5], 0.0);
@@ -306,7 +315,12 @@ TEST(ShadowFailureModes, AcneAgainstBias) {
 TEST(ShadowFailureModes, PeterPanningGapGrowsWithTheBiasAsTheGeometrySays) {
     std::printf("peter-panning: bias (texels, slope 1) -> gap between the wall and its shadow (world units)\n");
     auto r = make_renderer();
-    for (double bias : {1.0, 8.0, 24.0}) {
+    Chart chart{"Peter-panning gap against bias (512 texels)", "constant bias (texels)", "gap (scene units)"};
+    chart.log_x = chart.log_y = false;
+    chart.series = {"measured", "texel (bias + 1) / sqrt 2"};
+    chart.highlight_name = "";
+    chart.join_series = true;
+    for (double bias : {1.0, 4.0, 8.0, 16.0, 24.0}) {
         Scene s = sphere_over_floor();
         Object wall;
         wall.shape = PlaneShape{1.0, 1};
@@ -334,9 +348,12 @@ TEST(ShadowFailureModes, PeterPanningGapGrowsWithTheBiasAsTheGeometrySays) {
         const double texel = directional_texel(s);
         const double expected = texel * (bias + 1.0) / std::sqrt(2.0);
         std::printf("  %5.1f -> %.4f (expected %.4f, texel %.4f)\n", bias, gap, expected, texel);
+        chart.points.push_back({bias, gap, 0, "", false});
+        chart.points.push_back({bias, expected, 1, "", false});
         // Within a pixel (0.02) and a texel's quantisation.
         EXPECT_NEAR(gap, expected, 0.02 + texel);
     }
+    test::write_chart_if_asked("peter_panning_vs_bias", chart);
 }
 
 // Jagged edges: with one texel per lookup the outline is a staircase of map texels; the pixels
@@ -358,6 +375,14 @@ TEST(ShadowFailureModes, EdgeErrorFallsAtFirstOrderWithResolution) {
         }
     for (int i = 0; i < 5; ++i)
         std::printf("  %4d -> %5zu / %5zu / %5zu\n", resolutions[i], wrong[0][i], wrong[1][i], wrong[2][i]);
+    Chart chart{"Shadow edge error against map resolution", "map resolution (texels per side)",
+                "floor pixels off the exact outline"};
+    chart.series = {"none", "pcf", "smooth"};
+    chart.highlight_name = "";
+    chart.join_series = true;
+    for (int f = 0; f < 3; ++f)
+        for (int i = 0; i < 5; ++i) chart.points.push_back({double(resolutions[i]), double(wrong[f][i]), f, "", false});
+    test::write_chart_if_asked("edge_error_vs_resolution", chart);
     // Order between 32 and 128 (above that the image's 50 pixels a unit resolve no more).
     const double order = std::log2(double(wrong[0][0]) / double(wrong[0][2])) / 2.0;
     std::printf("  order (none, 32 -> 128): %.2f\n", order);

@@ -16,6 +16,8 @@ const std::vector<OptionSpec> kOwnSpecs = {
     {"--output", "-o", "OUT.png", "PNG to write (8-bit, linear unless --srgb)"},
     {"--float", "", "OUT.pfm", "also write the float image (PFM, linear)"},
     {"--tolerance", "", "E", "convergence of area-light integrals per channel (default 1e-6)"},
+    {"--shadow-tolerance", "", "E",
+     "with shadows: convergence of the adaptive integral of an area light that casts (default 2e-4)"},
     {"--threads", "", "N", "worker threads (default: all cores)"},
     {"--quiet", "-q", "", "print nothing on success"},
 };
@@ -63,6 +65,11 @@ int run_truth(const std::vector<std::string>& argv) {
         if (!n) return report_usage(n.error());
         options.threads = int(*n);
     }
+    if (auto v = args.get("--shadow-tolerance")) {
+        auto e = parse_double(*v, "--shadow-tolerance", 1e-9, 1.0);
+        if (!e) return report_usage(e.error());
+        options.shadow_tolerance = *e;
+    }
     GroundTruth truth = render_ground_truth(*scene, options);
     if (png) {
         if (Status s = write_png(*png, to_image8(truth.image, scene->render.srgb)); !s) return report_output(s.error());
@@ -75,6 +82,11 @@ int run_truth(const std::vector<std::string>& argv) {
             "%s: truth %dx%d in %.0f ms, %zu area-light integrals (highest order %d, %zu not converged to %g)\n",
             args.positional[0].c_str(), scene->render.width, scene->render.height, truth.stats.ms,
             truth.stats.integrals, truth.stats.highest_order, truth.stats.unconverged, options.tolerance);
+    if (!args.has("--quiet") && scene_has_shadows(*scene))
+        std::printf("  shadows: exact shadow rays; %zu adaptive area-light integrals to %g (%zu evaluations, at most "
+                    "%zu cells)\n",
+                    truth.stats.shadow_integrals, options.shadow_tolerance, truth.stats.shadow_evaluations,
+                    truth.stats.most_cells);
     return 0;
 }
 

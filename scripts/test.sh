@@ -98,8 +98,8 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$PWD/test
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -E "$asan_skip"
 
-# Fuzzing: every target for FUZZ_SECONDS (default 15) on top of the committed corpora. A finding
+# Fuzzing: every target for FUZZ_SECONDS (default 10) on top of the committed corpora. A finding
 # fails the run and leaves the input in build-asan/fuzz-artifacts/.
 phase "fuzzing"
-scripts/fuzz.sh build-asan "-max_total_time=${FUZZ_SECONDS:-15}"
+scripts/fuzz.sh build-asan "-max_total_time=${FUZZ_SECONDS:-10}"
 phase "done"

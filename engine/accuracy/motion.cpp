@@ -1,5 +1,7 @@
 #include "accuracy/motion.h"
 
+#include "scene/light_type_names.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
@@ -8,20 +10,6 @@
 namespace glint {
 
 namespace {
-
-const char* light_type_name(LightType t) {
-    switch (t) {
-    case LightType::directional:
-        return "directional";
-    case LightType::point:
-        return "point";
-    case LightType::spot:
-        return "spot";
-    case LightType::area:
-        return "area";
-    }
-    return "?";
-}
 
 std::string vec_text(dvec3 v) {
     char b[96];

@@ -2,39 +2,13 @@
 
 #include "compare/comparison_json.h"
 #include "report/heatmap.h"
+#include "report/markup_escape.h"
 
 #include <sstream>
 
 namespace glint {
 
 namespace {
-
-std::string xml_escape(const std::string& s) {
-    std::string out;
-    for (char ch : s) {
-        switch (ch) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        case '\'':
-            out += "&apos;";
-            break;
-        default:
-            // XML 1.0 forbids most control characters even escaped; drop them.
-            if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\n' || ch == '\t') out += ch;
-        }
-    }
-    return out;
-}
 
 bool is_error(DiffCode c) { return c == DiffCode::unreadable || int(c) >= int(DiffCode::usage); }
 
@@ -62,14 +36,14 @@ std::string junit_xml(const std::vector<Comparison>& cs, const std::string& suit
         total += c.seconds;
     }
     std::ostringstream s;
-    s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"" << xml_escape(suite) << "\" tests=\""
+    s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"" << markup_escape(suite) << "\" tests=\""
       << cs.size() << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\"" << total << "\">\n"
-      << "  <testsuite name=\"" << xml_escape(suite) << "\" tests=\"" << cs.size() << "\" failures=\"" << failures
+      << "  <testsuite name=\"" << markup_escape(suite) << "\" tests=\"" << cs.size() << "\" failures=\"" << failures
       << "\" errors=\"" << errors << "\" skipped=\"0\" time=\"" << total << "\">\n";
     for (size_t i = 0; i < cs.size(); ++i) {
         const Comparison& c = cs[i];
-        s << "    <testcase classname=\"" << xml_escape(classname) << "\" name=\"" << xml_escape(c.name) << "\" time=\""
-          << c.seconds << "\"";
+        s << "    <testcase classname=\"" << markup_escape(classname) << "\" name=\"" << markup_escape(c.name)
+          << "\" time=\"" << c.seconds << "\"";
         if (c.code == DiffCode::pass) {
             s << "/>\n";
             continue;
@@ -78,13 +52,13 @@ std::string junit_xml(const std::vector<Comparison>& cs, const std::string& suit
         if (i < details.size() && !details[i].empty()) detail += "\n" + details[i];
         s << ">\n";
         if (c.code == DiffCode::warn)
-            s << "      <system-out>WARN: " << xml_escape(detail) << "</system-out>\n";
+            s << "      <system-out>WARN: " << markup_escape(detail) << "</system-out>\n";
         else if (is_error(c.code))
-            s << "      <error type=\"" << diff_code_name(c.code) << "\" message=\"" << xml_escape(c.reason) << "\">"
-              << xml_escape(detail) << "</error>\n";
+            s << "      <error type=\"" << diff_code_name(c.code) << "\" message=\"" << markup_escape(c.reason) << "\">"
+              << markup_escape(detail) << "</error>\n";
         else
-            s << "      <failure type=\"" << diff_code_name(c.code) << "\" message=\"" << xml_escape(c.reason) << "\">"
-              << xml_escape(detail) << "</failure>\n";
+            s << "      <failure type=\"" << diff_code_name(c.code) << "\" message=\"" << markup_escape(c.reason)
+              << "\">" << markup_escape(detail) << "</failure>\n";
         s << "    </testcase>\n";
     }
     s << "  </testsuite>\n</testsuites>\n";

@@ -10,6 +10,7 @@
 #include "io/model_scene.h"
 #include "io/scene_defaults.h"
 #include "model/tone_map.h"
+#include "scene/light_type_names.h"
 #include "scene/shading_names.h"
 #include "scene/tessellation_level.h"
 
@@ -666,20 +667,6 @@ void parse_object(const Json& j, size_t index, Context& ctx, Scene& scene) {
 // ---------------------------------------------------------------------------------------------
 // lights
 
-const char* light_type_name(LightType t) {
-    switch (t) {
-    case LightType::directional:
-        return "directional";
-    case LightType::point:
-        return "point";
-    case LightType::spot:
-        return "spot";
-    case LightType::area:
-        return "area";
-    }
-    return "?";
-}
-
 // Fields that belong to some light types only; on another type they are an error that says so
 // (rather than "unknown field"), since the user most likely picked the wrong type.
 struct TypedField {
@@ -845,11 +832,8 @@ Light parse_light(const Json& j, size_t index) {
     const std::string path = index_path("lights", index);
     ObjectReader r(j, path, "a light");
     Light light;
-    light.type = json_io::read_enum<LightType>(r.require("type", "a light needs a type"), r.path_of("type"),
-                                               {{"directional", LightType::directional},
-                                                {"point", LightType::point},
-                                                {"spot", LightType::spot},
-                                                {"area", LightType::area}});
+    light.type =
+        json_io::read_enum<LightType>(r.require("type", "a light needs a type"), r.path_of("type"), light_type_names);
 
     for (const TypedField& field : typed_light_fields) {
         if (std::find(field.types.begin(), field.types.end(), light.type) != field.types.end()) continue;

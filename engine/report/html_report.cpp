@@ -2,6 +2,7 @@
 
 #include "io/image_io.h"
 #include "report/heatmap.h"
+#include "report/markup_escape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,33 +15,6 @@
 namespace glint {
 
 namespace {
-
-std::string escape(const std::string& s) {
-    std::string out;
-    out.reserve(s.size());
-    for (char c : s) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        case '\'':
-            out += "&#39;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
 
 std::string num(double v, int precision = 6) {
     if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -275,40 +249,40 @@ std::string html_report(std::vector<ReportEntry> entries, const std::string& tit
     }
 
     std::ostringstream s;
-    s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << escape(title)
-      << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n<h1>" << escape(title) << "</h1>\n";
+    s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << markup_escape(title)
+      << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n<h1>" << markup_escape(title) << "</h1>\n";
     s << "<p id=\"totals\">" << entries.size() << " comparison(s): " << counts[DiffCode::pass] << " passed, "
       << counts[DiffCode::warn] << " warned, " << entries.size() - counts[DiffCode::pass] - counts[DiffCode::warn]
       << " failed</p>\n<div id=\"filters\">show: ";
     for (const std::string& st : statuses) {
         size_t n = 0;
         for (const ReportEntry& e : entries) n += status_of(e) == st;
-        s << "<label><input type=\"checkbox\" class=\"filter\" value=\"" << escape(st) << "\" checked> " << escape(st)
-          << " (" << n << ")</label>";
+        s << "<label><input type=\"checkbox\" class=\"filter\" value=\"" << markup_escape(st) << "\" checked> "
+          << markup_escape(st) << " (" << n << ")</label>";
     }
     s << "<label>name <input type=\"search\" id=\"search\" placeholder=\"filter by name\"></label></div>\n";
     s << "<table class=\"summary\">\n";
     for (size_t i = 0; i < entries.size(); ++i)
-        s << "<tr class=\"row " << css_class(entries[i].code) << "\" data-name=\"" << escape(entries[i].name)
-          << "\" data-status=\"" << escape(status_of(entries[i]))
+        s << "<tr class=\"row " << css_class(entries[i].code) << "\" data-name=\"" << markup_escape(entries[i].name)
+          << "\" data-status=\"" << markup_escape(status_of(entries[i]))
           << "\"><td><img class=\"thumb\" alt=\"\" data-for=\"cmp-" << i << "\"></td><td><span class=\"badge\">"
-          << escape(status_of(entries[i])) << "</span></td><td><a href=\"#cmp-" << i << "\">" << escape(entries[i].name)
-          << "</a></td><td>"
-          << (entries[i].timing.empty() ? "" : "<span class=\"t\">" + escape(entries[i].timing) + "</span>")
+          << markup_escape(status_of(entries[i])) << "</span></td><td><a href=\"#cmp-" << i << "\">"
+          << markup_escape(entries[i].name) << "</a></td><td>"
+          << (entries[i].timing.empty() ? "" : "<span class=\"t\">" + markup_escape(entries[i].timing) + "</span>")
           << "</td></tr>\n";
     s << "</table>\n";
 
     for (size_t i = 0; i < entries.size(); ++i) {
         const ReportEntry& e = entries[i];
         s << "<section class=\"comparison " << css_class(e.code) << "\" id=\"cmp-" << i << "\" data-name=\""
-          << escape(e.name) << "\" data-verdict=\"" << diff_code_name(e.code) << "\" data-status=\""
-          << escape(status_of(e)) << "\">\n<h2><span class=\"badge\">" << escape(status_of(e)) << "</span> "
-          << escape(e.name) << "</h2>\n<p class=\"paths\">expected " << escape(e.expected_path) << " &middot; actual "
-          << escape(e.actual_path) << "</p>\n";
-        if (!e.reason.empty()) s << "<p class=\"reason\">" << escape(e.reason) << "</p>\n";
-        for (const std::string& fact : e.facts) s << "<p class=\"facts-extra\">" << escape(fact) << "</p>\n";
+          << markup_escape(e.name) << "\" data-verdict=\"" << diff_code_name(e.code) << "\" data-status=\""
+          << markup_escape(status_of(e)) << "\">\n<h2><span class=\"badge\">" << markup_escape(status_of(e))
+          << "</span> " << markup_escape(e.name) << "</h2>\n<p class=\"paths\">expected "
+          << markup_escape(e.expected_path) << " &middot; actual " << markup_escape(e.actual_path) << "</p>\n";
+        if (!e.reason.empty()) s << "<p class=\"reason\">" << markup_escape(e.reason) << "</p>\n";
+        for (const std::string& fact : e.facts) s << "<p class=\"facts-extra\">" << markup_escape(fact) << "</p>\n";
         if (!e.timing.empty())
-            s << "<p class=\"facts-extra\">time <span class=\"t\">" << escape(e.timing) << "</span></p>\n";
+            s << "<p class=\"facts-extra\">time <span class=\"t\">" << markup_escape(e.timing) << "</span></p>\n";
         if (e.metrics) metrics_table(s, *e.metrics);
         if (!e.expected_png.empty() && !e.actual_png.empty()) {
             // Small images are shown enlarged (whole multiples, pixelated) so a few pixels can be seen.
